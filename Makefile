@@ -1,0 +1,32 @@
+# One command to set up and run the default campaign (make run), one to set up and run the
+# tests (make test). Both create the virtualenv .venv on first use.
+
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+# Rules call `python -m lunarwheel...`: put the virtualenv first on PATH for every command.
+export PATH := $(abspath $(BIN)):$(PATH)
+
+.PHONY: setup solver run test dryrun clean-results
+
+setup: $(VENV)/.installed
+
+$(VENV)/.installed: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[test]'
+	touch $@
+
+solver:
+	$(MAKE) -C solver
+
+# The embedded default campaign (config/config.yaml), on every core.
+run: setup solver
+	$(BIN)/snakemake --cores all
+
+# The test suite: Python stages, solver verification, workflow checks.
+test: setup solver
+	$(BIN)/python -m pytest -q -n 2 --dist loadfile
+
+dryrun: setup
+	$(BIN)/snakemake -n --quiet

@@ -1,0 +1,26 @@
+# lunarwheel: multi-objective design of compliant lunar rover wheels.
+# Table of contents of the workflow; each stage lives in workflow/rules/<stage>.smk.
+
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/solver.smk"
+include: "workflow/rules/system.smk"
+include: "workflow/rules/component.smk"
+include: "workflow/rules/cells.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    input:
+        final_outputs(config),
+    default_target: True

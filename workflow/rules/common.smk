@@ -1,0 +1,24 @@
+# Shared helpers: config validation and the list of each campaign's final outputs.
+
+import sys
+
+from lunarwheel.config import ConfigError, validate_config
+
+try:
+    validate_config(config)
+except ConfigError as error:
+    # One line naming the key, before any rule is defined or any job starts.
+    sys.exit(f"lunarwheel: invalid config: {error}")
+
+CAMPAIGN = config["campaign"]
+
+
+def final_outputs(config):
+    """Every file a complete campaign delivers (rule all), stage by stage."""
+    campaign = config["campaign"]
+    return [
+        *system_final_outputs(config),
+        *component_final_outputs(config),
+        *cells_final_outputs(config),
+        f"results/{campaign}/report.html",
+    ]
