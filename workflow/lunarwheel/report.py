@@ -67,7 +67,7 @@ def _figure_html(path: Path) -> str:
 
 def _json_html(path: Path) -> str:
     content = json.dumps(json.loads(path.read_text()), indent=2)
-    return f"<h3>{html.escape(path.name)}</h3><pre>{html.escape(content)}</pre>"
+    return f"<h3>{html.escape(path.name)}</h3><pre>{html.escape(content, quote=False)}</pre>"
 
 
 def build_report(campaign_dir: str | Path) -> str:
