@@ -18,6 +18,7 @@ from typing import Any
 
 import jsonschema
 import referencing
+import referencing.jsonschema
 import yaml
 
 __all__ = ["ConfigError", "SCHEMA_DIR", "load_config", "validate_config"]
@@ -35,12 +36,23 @@ def _load_yaml(path: Path) -> Any:
         return yaml.safe_load(stream)
 
 
+def _without_dialect(schema: dict) -> dict:
+    """The schema less its ``$schema`` key.
+
+    jsonschema re-selects the validator class from ``$schema`` whenever it enters a
+    sub-schema that declares one, which would drop the default-filling extension below;
+    all our schemas are draft 2020-12, so the dialect is fixed here instead.
+    """
+    return {key: value for key, value in schema.items() if key != "$schema"}
+
+
 def _registry(schema_dir: Path) -> referencing.Registry:
     """All stage schemas, addressable by file name from ``$ref``."""
     resources = []
     for path in sorted(schema_dir.glob("*.schema.yaml")):
-        contents = _load_yaml(path)
-        resources.append((path.name, referencing.Resource.from_contents(contents)))
+        contents = _without_dialect(_load_yaml(path))
+        resource = referencing.jsonschema.DRAFT202012.create_resource(contents)
+        resources.append((path.name, resource))
     return referencing.Registry().with_resources(resources)
 
 
@@ -90,9 +102,9 @@ def validate_config(config: dict, schema_dir: Path | None = None) -> dict:
         On the first violation, naming the key path (for an unknown key, the key itself).
     """
     schema_dir = Path(schema_dir) if schema_dir is not None else SCHEMA_DIR
-    top = _load_yaml(schema_dir / TOP_SCHEMA)
-    base = jsonschema.validators.validator_for(top)
-    validator = _with_defaults(base)(top, registry=_registry(schema_dir))
+    top = _without_dialect(_load_yaml(schema_dir / TOP_SCHEMA))
+    validator_class = _with_defaults(jsonschema.Draft202012Validator)
+    validator = validator_class(top, registry=_registry(schema_dir))
     # Validate twice: the first pass fills defaults, the second checks the filled config,
     # so a default that violates its own schema is caught as well.
     for _ in range(2):
