@@ -1,0 +1,46 @@
+"""Energy balance through an elastic impact.
+
+An elastic block thrown at the rigid ground (no damping, no gravity) bounces off. With no
+dissipation but friction, the balance KE + IE + CE + D_friction + D_damping = W_ext holds at
+every instant (W_ext = 0 here: no loads, no supports), i.e. the total stays at the initial
+kinetic energy. Required within 1 % of it over the whole history, with and without friction
+(oblique impact: friction work is then counted as dissipated energy, and must be > 0).
+"""
+
+import numpy as np
+import pytest
+
+from conftest import box_mesh, isotropic
+
+
+@pytest.mark.parametrize("mu, vx", [(0.0, 0.0), (0.3, 0.5)], ids=["normal", "oblique-friction"])
+def test_impact_conserves_energy(case, mu, vx):
+    e, nu, rho = 1.0e6, 0.3, 500.0
+    vz = -1.0
+    gap = 0.002
+    mesh = box_mesh(n=(3, 3, 2), size=(0.1, 0.1, 0.05), origin=(0.0, 0.0, gap))
+    c = np.sqrt(e / rho)
+    # Contact lasts a few wave transits of the 0.05 m height; run until well after rebound.
+    duration = gap / abs(vz) + 20 * 0.05 / c
+    body = (
+        isotropic("M", e, nu, rho)
+        + "*SOLID SECTION, ELSET=SOLID, MATERIAL=M\n"
+        + f"*GROUND, Z=0.0, MU={mu!r}\n*CONTACT, NSET=ZMIN\n"
+        + f"*INITIAL VELOCITY, NSET=ALL, VX={vx!r}, VZ={vz!r}\n"
+        + f"*CONTROL, SETTLE_TIME=0.0, DRIVE_TIME={duration!r}\n"
+        + f"*OUTPUT, HISTORY_DT={duration / 500!r}\n"
+    )
+    run = case(mesh, body)
+    h = run.history()
+    ke0 = 0.5 * rho * 0.1 * 0.1 * 0.05 * (vx**2 + vz**2)
+    assert h["kinetic_energy"].iloc[0] == pytest.approx(ke0, rel=1e-9)
+    total = h["kinetic_energy"] + h["internal_energy"] + h["contact_energy"] + h["friction_energy"] + h["damping_energy"] - h["external_work"]
+    error = np.abs(total - ke0).max() / ke0
+    assert error < 0.01, f"energy balance off by {error:.3%} of the initial kinetic energy"
+    assert run.summary()["energy_error"] < 0.01
+    # The block did hit the ground and bounce: contact happened and it moves up at the end.
+    assert h["contact_area"].max() > 0
+    assert h["contact_area"].iloc[-1] == 0
+    assert h["contact_energy"].max() > 0.1 * ke0 or h["internal_energy"].max() > 0.1 * ke0
+    if mu > 0:
+        assert h["friction_energy"].iloc[-1] > 0

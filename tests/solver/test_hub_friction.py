@@ -1,0 +1,66 @@
+"""Hub drive on a near-rigid wheel: deflections vanish, forces equal the Coulomb resultant.
+
+A wheel of a very stiff material (steel core and band) under the hub load W is spun at omega
+about +y while the hub moves at (v_x, v_y). The contact point (at r = -R e_z from the hub
+centre, R the rolling radius = hub height above the ground) slides at
+
+    v_s = (v_x - omega R, v_y),
+
+so once slipping the ground friction on the wheel is -mu W v_s / |v_s| and, the wheel being
+in steady motion, the drive must apply the opposite horizontal force and the torque
+balancing the friction moment about the axle:
+
+    hub_fx = mu W s_x,  hub_fy = mu W s_y,  hub_torque = -mu W R s_x,   s = v_s / |v_s|.
+
+Required within 2 % (means over the second half of the drive phase, as summary.json reports
+them), and lateral and torsional deflections below 1e-6 (m, rad) for a wheel this stiff.
+"""
+
+import numpy as np
+import pytest
+
+from conftest import isotropic
+from wheel_model import wheel_mesh
+
+W, MU = 490.5, 0.3
+
+
+@pytest.mark.parametrize(
+    "omega, vx, vy",
+    [(0.29, 0.0, 0.3), (0.29, 0.1, 0.0), (0.29, 0.0, 0.0)],
+    ids=["maneuver", "forward-skid", "spin-in-place"],
+)
+def test_rigid_wheel_drive_forces(case, omega, vx, vy):
+    wheel = wheel_mesh(n_radial=1, n_circ=36, n_axial=2)
+    ramp, drive = 0.02, 0.2
+    body = "\n".join([
+        isotropic("STEEL", 2.0e11, 0.3, 7800.0),
+        "*SOLID SECTION, ELSET=WHEEL, MATERIAL=STEEL",
+        "*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL, THICKNESS=0.001",
+        f"*HUB, NSET=HUB, MASS=10.0, LOAD={W!r}, OMEGA={omega!r}, VX={vx!r}, VY={vy!r}, RAMP={ramp!r}",
+        f"*GROUND, Z=0.0, MU={MU!r}",
+        "*CONTACT, NSET=TREAD",
+        f"*CONTROL, SETTLE_TIME=0.03, DRIVE_TIME={drive!r}, DAMPING=2000.0",
+        "*OUTPUT, HISTORY_DT=0.001",
+    ]) + "\n"
+    run = case(wheel.mesh, body, timeout=300)
+    summary = run.summary()
+    history = run.history()
+    drive_rows = history[history["phase"] == 1]
+    late = drive_rows[drive_rows["time"] >= drive_rows["time"].iloc[0] + drive / 2]
+    rolling_radius = late["hub_z"].mean()
+    assert rolling_radius == pytest.approx(0.305, abs=1e-4)
+    slip = np.array([vx - omega * rolling_radius, vy])
+    s = slip / np.linalg.norm(slip)
+    expected = {"mean_hub_fx": MU * W * s[0], "mean_hub_fy": MU * W * s[1],
+                "mean_hub_torque": -MU * W * rolling_radius * s[0]}
+    scale = {"mean_hub_fx": MU * W, "mean_hub_fy": MU * W, "mean_hub_torque": MU * W * rolling_radius}
+    for key, value in expected.items():
+        got = summary[key]
+        # Relative to the component when it is not small, else to the full friction resultant.
+        reference = max(abs(value), 0.1 * scale[key])
+        assert abs(got - value) < 0.02 * reference, f"{key} = {got:.4f}, Coulomb resultant {value:.4f}"
+    assert summary["max_lateral_deflection"] < 1e-6
+    assert summary["max_torsional_deflection"] < 1e-6
+    # Mean normal load: the hub carries W at the axle (quasi-steady drive).
+    assert late["hub_fz"].mean() == pytest.approx(W, rel=0.02)

@@ -1,0 +1,81 @@
+"""Quasi-static validity of the drive simulations on the thesis wheel.
+
+The campaign runs each drive scenario with mass scaling, a compressed drive time and a
+penalty contact. Those are numerical devices: the objectives they feed (max lateral
+deflection, RMS contact area, max torsional deflection; thesis eq 6.1) describe a slow
+(quasi-static) maneuver and must not depend on them. Each device is perturbed on its own:
+halving the added mass (the target step DT divided by sqrt 2, mass scaling adding
+rho (DT / dt_e)^2 per element), halving the drive-time compression (half the speeds, twice
+the time, same path), doubling the contact penalty. Each objective must change by less
+than 5 %.
+
+Geometry D_w 0.61, b_w 0.254, D_h 0.3 m (Table 6-1); core: Table 6-4 solution MT;
+1 mm 304 steel tread band (Table 6-5). The normal suite runs a coarse mesh through the
+maneuver; the thesis-size mesh and both scenarios are ``slow`` (covered by
+solver/bench/bench_wheel.py).
+"""
+
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from conftest import cpu_count, run_ok
+from wheel_model import scenario_deck, wheel_mesh
+
+OBJECTIVES = {"maneuver": ["max_lateral_deflection", "rms_contact_area", "max_torsional_deflection"],
+              "obstacle": ["max_torsional_deflection", "rms_contact_area"]}
+
+
+def _variants(base_dt, base_compression):
+    return {
+        "baseline": dict(dt=base_dt, compression=base_compression),
+        "half-added-mass": dict(dt=base_dt / np.sqrt(2), compression=base_compression),
+        "half-compression": dict(dt=base_dt, compression=base_compression / 2),
+        "double-penalty": dict(dt=base_dt, compression=base_compression, penalty="double"),
+    }
+
+
+def _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt, base_compression, settle_time, timeout):
+    mesh_file = tmp_path / "wheel.inp"
+    wheel.mesh.write(mesh_file, file_format="abaqus")
+    variants = _variants(base_dt, base_compression)
+
+    def run(name, penalty=None):
+        options = dict(variants[name])
+        options.pop("penalty", None)
+        deck = tmp_path / f"{name}.deck"
+        deck.write_text(scenario_deck(scenario, settle_time=settle_time, penalty=penalty, **options))
+        return run_ok(wheelsim, deck, outdir=tmp_path / name, timeout=timeout)
+
+    baseline = run("baseline")
+    penalty = 2 * baseline.summary()["penalty"]
+    jobs = [("half-added-mass", None), ("half-compression", None), ("double-penalty", penalty)]
+    with ThreadPoolExecutor(max_workers=cpu_count()) as pool:
+        runs = dict(zip([j[0] for j in jobs], pool.map(lambda j: run(*j), jobs)))
+    base = baseline.summary()
+    # The perturbations did what they say.
+    half_mass = runs["half-added-mass"].summary()
+    assert half_mass["added_mass"] < 0.6 * base["added_mass"], (half_mass["added_mass"], base["added_mass"])
+    assert runs["double-penalty"].summary()["penalty"] == pytest.approx(penalty)
+    changes = {}
+    for name, variant in runs.items():
+        summary = variant.summary()
+        for key in OBJECTIVES[scenario]:
+            assert base[key] > 0, f"baseline {key} is zero: nothing to compare"
+            changes[(name, key)] = summary[key] / base[key] - 1
+    report = {f"{n}/{k}": f"{v:+.2%}" for (n, k), v in changes.items()}
+    bad = {k: v for k, v in report.items() if abs(changes[tuple(k.split("/"))]) >= 0.05}
+    assert not bad, f"{scenario}: objectives moved by 5 % or more: {bad} (all: {report}, baseline {base})"
+
+
+def test_coarse_wheel_maneuver_is_quasi_static(wheelsim, tmp_path):
+    wheel = wheel_mesh(n_radial=2, n_circ=36, n_axial=3)
+    _sensitivity(wheelsim, tmp_path, "maneuver", wheel, base_dt=5e-5, base_compression=2.0, settle_time=0.2, timeout=600)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scenario", ["maneuver", "obstacle"])
+def test_thesis_wheel_is_quasi_static(wheelsim, tmp_path, scenario):
+    wheel = wheel_mesh(n_radial=2, n_circ=86, n_axial=10)
+    _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt=2e-5, base_compression=2.0, settle_time=0.2, timeout=3600)

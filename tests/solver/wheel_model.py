@@ -1,0 +1,203 @@
+"""Structured homogeneous wheel mesh for the solver's wheel tests and benchmark.
+
+A hexahedral annulus between the hub diameter D_h and the wheel diameter D_w, of width b_w
+along the axle, with 4-node shells on its outer surface for the steel tread band (sharing
+the tread nodes). The axle is along y, the hub centre is at (0, y_c, D_w / 2) so that the
+lowest tread node touches the ground plane z = 0. Node sets: ``HUB`` (inner surface),
+``TREAD`` (outer surface); element sets: ``WHEEL`` (hexahedra), ``BAND`` (shells).
+
+Kept small and self-contained on purpose: the production mesh (``lunarwheel.mesh``) is
+built by the campaign; this one only has to be a correct, well-shaped wheel for tests.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import meshio
+import numpy as np
+
+__all__ = ["WheelMesh", "wheel_mesh"]
+
+
+@dataclass(frozen=True)
+class WheelMesh:
+    """A wheel mesh and the figures the tests need about it.
+
+    Attributes
+    ----------
+    mesh : meshio.Mesh
+        Hexahedra (cell block 0) and quads (cell block 1) with the sets described above.
+    hub_centre : numpy.ndarray
+        Hub centre (m): centroid of the HUB node reference positions.
+    tread_area : float
+        Total area of the tread band shells (m^2).
+    n_hex, n_shell : int
+        Element counts.
+    """
+
+    mesh: meshio.Mesh
+    hub_centre: np.ndarray
+    tread_area: float
+    n_hex: int
+    n_shell: int
+
+
+def wheel_mesh(d_wheel=0.61, width=0.254, d_hub=0.3, n_radial=2, n_circ=72, n_axial=6, radial_ratio=1.0, circ_bias=0.0):
+    """Build the structured wheel annulus.
+
+    Parameters
+    ----------
+    d_wheel, width, d_hub : float
+        Wheel diameter D_w, width b_w and hub diameter D_h (m); thesis Table 6-1 values by
+        default.
+    n_radial, n_circ, n_axial : int
+        Divisions through the radius, around the circumference and across the width.
+    radial_ratio : float
+        Ratio of successive radial element thicknesses going inward (1: uniform; > 1: thin
+        layers at the tread, for contact stress gradients).
+    circ_bias : float
+        0 <= a < 1: node angles theta = 2 pi s - a sin(2 pi s) for uniform s, so the spacing
+        at the bottom (theta = 0, the contact) is (1 - a) times the uniform one.
+
+    Returns
+    -------
+    WheelMesh
+    """
+    if not (0 < d_hub < d_wheel and width > 0):
+        raise ValueError(f"wheel_mesh: need 0 < d_hub < d_wheel and width > 0, got {d_hub}, {d_wheel}, {width}")
+    if min(n_radial, n_axial) < 1 or n_circ < 8:
+        raise ValueError(f"wheel_mesh: need n_radial, n_axial >= 1 and n_circ >= 8")
+    r_hub, r_wheel = d_hub / 2, d_wheel / 2
+    if not (radial_ratio > 0 and 0 <= circ_bias < 1):
+        raise ValueError(f"wheel_mesh: need radial_ratio > 0 and 0 <= circ_bias < 1")
+    thickness = radial_ratio ** np.arange(n_radial)  # outermost layer first
+    radii = r_wheel - (r_wheel - r_hub) * np.concatenate([[0.0], np.cumsum(thickness)]) / thickness.sum()
+    radii = radii[::-1]
+    radii[0] = r_hub
+    # theta = 0 at the bottom of the wheel, increasing from -z towards +x.
+    s = np.arange(n_circ) / n_circ
+    thetas = 2 * np.pi * s - circ_bias * np.sin(2 * np.pi * s)
+    ys = np.linspace(-width / 2, width / 2, n_axial + 1)
+    centre = np.array([0.0, 0.0, r_wheel])
+
+    def node(i_t, i_r, i_y):
+        return ((i_r * n_circ) + (i_t % n_circ)) * (n_axial + 1) + i_y
+
+    points = np.empty(((n_radial + 1) * n_circ * (n_axial + 1), 3))
+    for i_r, r in enumerate(radii):
+        for i_t, t in enumerate(thetas):
+            for i_y, y in enumerate(ys):
+                points[node(i_t, i_r, i_y)] = centre + [r * np.sin(t), y, -r * np.cos(t)]
+    # Local axes (xi, eta, zeta) = (theta, r, y) form a right-handed triad, so the Abaqus
+    # C3D8 order (bottom face counter-clockwise about zeta, then top face) has J > 0.
+    hexes = []
+    for i_r in range(n_radial):
+        for i_t in range(n_circ):
+            for i_y in range(n_axial):
+                bottom = [node(i_t, i_r, i_y), node(i_t + 1, i_r, i_y), node(i_t + 1, i_r + 1, i_y), node(i_t, i_r + 1, i_y)]
+                top = [node(i_t, i_r, i_y + 1), node(i_t + 1, i_r, i_y + 1), node(i_t + 1, i_r + 1, i_y + 1), node(i_t, i_r + 1, i_y + 1)]
+                hexes.append(bottom + top)
+    hexes = np.array(hexes, dtype=np.int64)
+    # Shell order (t, y), (t, y+1), (t+1, y+1), (t+1, y): normal y x theta points outward.
+    quads = np.array(
+        [
+            [node(i_t, n_radial, i_y), node(i_t, n_radial, i_y + 1), node(i_t + 1, n_radial, i_y + 1), node(i_t + 1, n_radial, i_y)]
+            for i_t in range(n_circ)
+            for i_y in range(n_axial)
+        ],
+        dtype=np.int64,
+    )
+    _check_positive_jacobian(points, hexes)
+    hub = np.array(sorted(node(i_t, 0, i_y) for i_t in range(n_circ) for i_y in range(n_axial + 1)))
+    tread = np.array(sorted(node(i_t, n_radial, i_y) for i_t in range(n_circ) for i_y in range(n_axial + 1)))
+    mesh = meshio.Mesh(
+        points,
+        [("hexahedron", hexes), ("quad", quads)],
+        cell_sets={"WHEEL": [np.arange(len(hexes)), np.array([], dtype=np.int64)],
+                   "BAND": [np.array([], dtype=np.int64), np.arange(len(quads))]},
+        point_sets={"HUB": hub, "TREAD": tread},
+    )
+    quad_pts = points[quads]
+    tread_area = 0.5 * np.linalg.norm(
+        np.cross(quad_pts[:, 2] - quad_pts[:, 0], quad_pts[:, 3] - quad_pts[:, 1]), axis=1
+    ).sum()
+    return WheelMesh(mesh, points[hub].mean(axis=0), float(tread_area), len(hexes), len(quads))
+
+
+def _check_positive_jacobian(points, hexes):
+    """Raise if any hexahedron has a non-positive Jacobian at its centre."""
+    p = points[hexes]
+    d_xi = (p[:, [1, 2, 6, 5]] - p[:, [0, 3, 7, 4]]).sum(axis=1)
+    d_eta = (p[:, [3, 2, 6, 7]] - p[:, [0, 1, 5, 4]]).sum(axis=1)
+    d_zeta = (p[:, 4:] - p[:, :4]).sum(axis=1)
+    det = np.einsum("ij,ij->i", np.cross(d_xi, d_eta), d_zeta)
+    if np.any(det <= 0):
+        raise AssertionError(f"wheel_mesh: {np.sum(det <= 0)} hexahedra with non-positive Jacobian")
+
+
+# --------------------------------------------------------------------------- drive scenarios
+
+#: Table 6-1 of the thesis: hub load W (N), spin rate (rad/s), hub velocity (m/s), friction.
+SCENARIOS = {
+    "maneuver": dict(load=490.5, omega=0.29, vx=0.0, vy=0.3, mu=0.3),
+    "obstacle": dict(load=490.5, omega=0.29, vx=0.1, vy=0.0, mu=0.3),
+}
+
+#: Table 6-4 of the thesis, solution MT (the stiffest in torsion): E_xx, E_yy, E_zz, G_xy,
+#: G_yz, G_zx (Pa), nu_xy, nu_yz, nu_zx, density (kg/m^3).
+CORE_MT = (1.13e6, 1.67e6, 0.61e6, 2.08e6, 1.14e6, 2.01e6, 0.13, 0.24, 0.08, 20.3)
+
+#: Table 6-5 of the thesis: 304 stainless steel E (Pa), nu, density (kg/m^3).
+STEEL_304 = (210e9, 0.33, 7804.0)
+
+
+def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=0.001, hub_mass=10.0,
+                  settle_time=0.2, real_drive_time=0.5, real_ramp=0.1, compression=1.0, dt=None,
+                  penalty=None, damping=60.0, step_x=0.16, step_height=0.03, history_dt=None,
+                  extra_output=""):
+    """Deck text of one drive scenario on the wheel mesh in ``mesh_file``.
+
+    Parameters
+    ----------
+    scenario : {"maneuver", "obstacle"}
+        Table 6-1 case. The obstacle case adds a step of ``step_height`` (m) with its front
+        face at x = ``step_x`` (m) ahead of the hub (the wheel's front touches it after
+        step_x - sqrt(R^2 - (R - h)^2) of travel).
+    compression : float
+        Drive-time compression K: the drive runs K times faster (spin rate and hub velocity
+        times K) for 1/K of ``real_drive_time`` and ``real_ramp`` (s), covering the same path.
+    dt : float or None
+        Target step for mass scaling (s); None: no mass scaling.
+    penalty : float or None
+        Ground/obstacle contact penalty (Pa/m); None: the solver's default.
+    damping : float
+        Mass-proportional damping during settling (1/s).
+    """
+    case = SCENARIOS[scenario]
+    k = float(compression)
+    ground = f"*GROUND, Z=0.0, MU={case['mu']!r}" + (f", PENALTY={penalty!r}" if penalty else "")
+    control = (f"*CONTROL, SETTLE_TIME={settle_time!r}, DRIVE_TIME={real_drive_time / k!r}, DAMPING={damping!r}"
+               + (f", DT={dt!r}" if dt else ""))
+    total = settle_time + real_drive_time / k
+    lines = [
+        f"** {scenario} scenario (thesis Table 6-1), drive compressed {k:g} times",
+        f"*INCLUDE, INPUT={mesh_file}",
+        "*MATERIAL, NAME=CORE, TYPE=ORTHOTROPIC",
+        ", ".join(repr(float(v)) for v in core),
+        "*MATERIAL, NAME=STEEL, TYPE=ISOTROPIC",
+        ", ".join(repr(float(v)) for v in STEEL_304),
+        "*SOLID SECTION, ELSET=WHEEL, MATERIAL=CORE, AXES=CARTESIAN",
+        f"*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL, THICKNESS={band_thickness!r}",
+        f"*HUB, NSET=HUB, MASS={hub_mass!r}, LOAD={case['load']!r}, OMEGA={case['omega'] * k!r}, "
+        f"VX={case['vx'] * k!r}, VY={case['vy'] * k!r}, RAMP={real_ramp / k!r}",
+        ground,
+    ]
+    if scenario == "obstacle":
+        lines.append(f"*OBSTACLE, X={step_x!r}, HEIGHT={step_height!r}")
+    lines += [
+        "*CONTACT, NSET=TREAD",
+        control,
+        f"*OUTPUT, HISTORY_DT={history_dt or total / 500!r}" + extra_output,
+    ]
+    return "\n".join(lines) + "\n"
