@@ -1,0 +1,127 @@
+"""Benchmark wheelsim on the thesis-size homogeneous wheel through both drive scenarios.
+
+Wheel: D_w 0.61, b_w 0.254, D_h 0.3 m (thesis Table 6-1), structured hexahedral core
+(Table 6-4 solution MT, orthotropic) with a 1 mm 304-steel tread band of shells on its
+outer surface; scenarios of Table 6-1 (maneuver: W 490.5 N, omega 0.29 rad/s, v 0.3 m/s
+along y, mu 0.3; obstacle: v 0.1 m/s along x over a step). Each scenario runs N times on one
+core; printed per scenario: median wall time, steps, element updates per second and
+microseconds per element per step (from summary.json's steps, n_elements and wall_time_s),
+the solver's per-phase profile, and the figures the quasi-static check compares.
+
+Usage::
+
+    .venv/bin/python solver/bench/bench_wheel.py [--repeat 3] [--json out.json]
+
+Targets: each scenario < 10 s wall on one core; < 1 us per element-step.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import meshio
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "tests" / "solver"))
+
+from wheel_model import scenario_deck, wheel_mesh  # noqa: E402  (test-side mesh generator)
+
+TARGET_WALL_S = 10.0
+TARGET_US_PER_ELEMENT_STEP = 1.0
+
+
+def parse_args(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=3, help="runs per scenario (median reported)")
+    parser.add_argument("--binary", type=Path, default=REPO / "solver" / "build" / "wheelsim")
+    parser.add_argument("--no-build", action="store_true", help="do not run make -C solver first")
+    parser.add_argument("--n-radial", type=int, default=2)
+    parser.add_argument("--n-circ", type=int, default=86)
+    parser.add_argument("--n-axial", type=int, default=10)
+    parser.add_argument("--dt", type=float, default=5e-5, help="mass-scaling target step (s)")
+    parser.add_argument("--compression", type=float, default=4.0, help="drive-time compression factor")
+    parser.add_argument("--settle-time", type=float, default=0.1, help="settling time (s)")
+    parser.add_argument("--maneuver-time", type=float, default=0.5, help="uncompressed maneuver drive time (s)")
+    parser.add_argument("--obstacle-time", type=float, default=1.0, help="uncompressed obstacle drive time (s)")
+    parser.add_argument("--json", type=Path, help="also write the results here")
+    parser.add_argument("--keep", type=Path, help="keep decks and outputs in this folder")
+    return parser.parse_args(argv)
+
+
+def run_once(binary, deck, outdir):
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    proc = subprocess.run([str(binary), str(deck), "-o", str(outdir), "-v"], capture_output=True, text=True,
+                          env=env, timeout=3600)
+    summary_path = outdir / "summary.json"
+    summary = json.loads(summary_path.read_text()) if summary_path.is_file() else {}
+    if proc.returncode != 0:
+        raise SystemExit(f"{deck}: wheelsim exit {proc.returncode}: {proc.stderr.strip()[-500:]}")
+    return summary, proc.stderr
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    if not args.no_build:
+        subprocess.run(["make", "-C", str(REPO / "solver")], check=True, capture_output=True)
+    version = subprocess.run([str(args.binary), "--version"], capture_output=True, text=True).stdout.strip()
+    wheel = wheel_mesh(n_radial=args.n_radial, n_circ=args.n_circ, n_axial=args.n_axial)
+    workdir = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="bench_wheel_"))
+    workdir.mkdir(parents=True, exist_ok=True)
+    meshio.write(workdir / "wheel.inp", wheel.mesh, file_format="abaqus")
+    print(f"{version}; wheel {wheel.n_hex} hexahedra + {wheel.n_shell} shells; DT {args.dt:g} s, "
+          f"compression {args.compression:g}, settle {args.settle_time:g} s; {args.repeat} runs per scenario")
+    results = {}
+    for scenario, real_time in (("maneuver", args.maneuver_time), ("obstacle", args.obstacle_time)):
+        deck = workdir / f"{scenario}.deck"
+        deck.write_text(scenario_deck(scenario, settle_time=args.settle_time, real_drive_time=real_time,
+                                      compression=args.compression, dt=args.dt))
+        walls, summaries = [], []
+        for k in range(args.repeat):
+            summary, log = run_once(args.binary, deck, workdir / f"{scenario}_{k}")
+            walls.append(summary["wall_time_s"])
+            summaries.append(summary)
+        wall = statistics.median(walls)
+        last = summaries[-1]
+        element_steps = last["steps"] * last["n_elements"]
+        per_second = element_steps / wall
+        us = 1e6 * wall / element_steps
+        profile = last.get("profile", {})
+        kernel = profile.get("internal_forces") or profile.get("elements") or None
+        results[scenario] = dict(
+            wall_time_s=walls, median_wall_time_s=wall, steps=last["steps"], n_elements=last["n_elements"],
+            element_updates_per_s=per_second, us_per_element_step=us, profile=profile,
+            dt_stable=last["dt_stable"], dt_used=last["dt_used"], added_mass_ratio=last["added_mass_ratio"],
+            max_lateral_deflection=last["max_lateral_deflection"], rms_contact_area=last["rms_contact_area"],
+            max_torsional_deflection=last["max_torsional_deflection"], energy_error=last["energy_error"],
+        )
+        verdict_wall = "ok" if wall < TARGET_WALL_S else "over target"
+        verdict_us = "ok" if us < TARGET_US_PER_ELEMENT_STEP else "over target"
+        print(f"{scenario:9s} median wall {wall:8.3f} s ({verdict_wall}, target < {TARGET_WALL_S:g} s); "
+              f"steps {last['steps']}; {per_second:.3e} element updates/s; {us:.3f} us/element-step "
+              f"({verdict_us}, target < {TARGET_US_PER_ELEMENT_STEP:g})")
+        if kernel is not None:
+            print(f"{'':9s} element kernel time {kernel:.3f} s = "
+                  f"{1e6 * kernel / element_steps:.3f} us/element-step")
+        if profile:
+            print(f"{'':9s} profile (s): " + ", ".join(f"{k} {v:.3f}" for k, v in profile.items()))
+        print(f"{'':9s} dt_stable {last['dt_stable']:.3e} s, dt_used {last['dt_used']:.3e} s, added mass ratio "
+              f"{last['added_mass_ratio']:.3g}; max lateral {last['max_lateral_deflection']:.4e} m, RMS area "
+              f"{last['rms_contact_area']:.4e} m^2, max torsional {last['max_torsional_deflection']:.4e} rad, "
+              f"energy error {last['energy_error']:.2e}")
+    if args.json:
+        tmp = args.json.with_name(args.json.name + ".tmp")
+        tmp.write_text(json.dumps(dict(version=version, n_hex=wheel.n_hex, n_shell=wheel.n_shell,
+                                       args={k: str(v) for k, v in vars(args).items()}, results=results), indent=2))
+        tmp.replace(args.json)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
