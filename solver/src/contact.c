@@ -1,0 +1,242 @@
+#include "contact.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "la.h"
+
+typedef struct Face {
+    int n[4];     /* sorted node indices: the key */
+    int node[4];  /* as in the element */
+    int shell;
+} Face;
+
+static int cmpFace(const void *a, const void *b)
+{
+    const Face *x = a, *y = b;
+    for (int k = 0; k < 4; ++k)
+        if (x->n[k] != y->n[k]) return (x->n[k] > y->n[k]) - (x->n[k] < y->n[k]);
+    return y->shell - x->shell; /* shells first */
+}
+
+static void sort4(int *v)
+{
+    for (int i = 1; i < 4; ++i)
+        for (int j = i; j > 0 && v[j - 1] > v[j]; --j) {
+            int t = v[j];
+            v[j] = v[j - 1];
+            v[j - 1] = t;
+        }
+}
+
+static double quadArea(const wsModel *m, const int *n)
+{
+    double d1[3] = {m->X[n[2]] - m->X[n[0]], m->Y[n[2]] - m->Y[n[0]], m->Z[n[2]] - m->Z[n[0]]};
+    double d2[3] = {m->X[n[3]] - m->X[n[1]], m->Y[n[3]] - m->Y[n[1]], m->Z[n[3]] - m->Z[n[1]]};
+    double c[3];
+    wsCross3(d1, d2, c);
+    return 0.5 * wsNorm3(c);
+}
+
+wsStatus wsContact_Setup(wsModel *m)
+{
+    wsContact *c = &m->contact;
+    if (!c->present) return ws_ok;
+    const wsSet *set = &m->mesh.sets[c->set];
+    c->n = set->n;
+    c->node = wsAlloc((size_t)c->n, sizeof(int));
+    c->area = wsAlloc((size_t)c->n, sizeof(double));
+    c->k = wsAlloc((size_t)c->n, sizeof(double));
+    c->sg = wsAlloc((size_t)c->n * 3, sizeof(double));
+    c->so = wsAlloc((size_t)c->n * 3, sizeof(double));
+    c->fn = wsAlloc((size_t)c->n, sizeof(double));
+    int *slot = wsAlloc((size_t)m->nn, sizeof(int));
+    for (int i = 0; i < m->nn; ++i) slot[i] = -1;
+    for (int q = 0; q < c->n; ++q) {
+        c->node[q] = set->idx[q];
+        slot[set->idx[q]] = q;
+    }
+    /* faces whose four nodes are contact nodes: shell faces and hex faces */
+    static const int hf[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+    int nf = 0, cap = 64;
+    Face *f = wsAlloc((size_t)cap, sizeof(Face));
+    for (int h = 0; h < m->nhex; ++h)
+        for (int k = 0; k < 6; ++k) {
+            Face x;
+            int all = 1;
+            for (int a = 0; a < 4; ++a) {
+                x.node[a] = x.n[a] = m->hexNode[8 * h + hf[k][a]];
+                if (slot[x.n[a]] < 0) all = 0;
+            }
+            /* all hex faces are kept so that interior ones can be recognised */
+            (void)all;
+            x.shell = 0;
+            sort4(x.n);
+            if (nf == cap) f = wsRealloc(f, (size_t)(cap *= 2), sizeof(Face));
+            f[nf++] = x;
+        }
+    for (int s = 0; s < m->nshell; ++s) {
+        Face x;
+        for (int a = 0; a < 4; ++a) x.node[a] = x.n[a] = m->shNode[4 * s + a];
+        x.shell = 1;
+        sort4(x.n);
+        if (nf == cap) f = wsRealloc(f, (size_t)(cap *= 2), sizeof(Face));
+        f[nf++] = x;
+    }
+    qsort(f, (size_t)nf, sizeof(Face), cmpFace);
+    for (int i = 0; i < nf;) {
+        int j = i, nhexf = 0, nshf = 0;
+        while (j < nf && memcmp(f[j].n, f[i].n, sizeof f[i].n) == 0) {
+            if (f[j].shell) ++nshf;
+            else ++nhexf;
+            ++j;
+        }
+        int all = 1;
+        for (int a = 0; a < 4; ++a)
+            if (slot[f[i].n[a]] < 0) all = 0;
+        /* a shell face counts once; a hex face only if it is on the boundary */
+        if (all && (nshf > 0 || nhexf == 1)) {
+            double A = quadArea(m, f[i].node);
+            for (int a = 0; a < 4; ++a) c->area[slot[f[i].n[a]]] += 0.25 * A;
+        }
+        i = j;
+    }
+    wsFree(f);
+    /* penalty: pressure per penetration, from the elements touching contact nodes */
+    double p = c->penalty;
+    if (!(p > 0.0)) {
+        double E = 0.0, L = 0.0;
+        int nl = 0;
+        for (int h = 0; h < m->nhex; ++h) {
+            int touch = 0;
+            for (int a = 0; a < 8; ++a) touch |= slot[m->hexNode[8 * h + a]] >= 0;
+            if (!touch) continue;
+            E = fmax(E, wsMaterial_MaxModulus(&m->mat[m->hexMat[h]]));
+            L += m->hexLen[h];
+            ++nl;
+        }
+        if (nl > 0) {
+            p = 10.0 * E / (L / nl);
+        } else {
+            double q = 0.0;
+            for (int s = 0; s < m->nshell; ++s) {
+                int touch = 0;
+                for (int a = 0; a < 4; ++a) touch |= slot[m->shNode[4 * s + a]] >= 0;
+                if (!touch) continue;
+                double Ls = m->shLen[s];
+                q = fmax(q, m->mat[m->shMat[s]].E[0] * m->shThick[s] / (Ls * Ls));
+            }
+            if (q > 0.0) p = 10.0 * q;
+            else {
+                /* beams only: the strut's axial stiffness per unit area */
+                for (int b = 0; b < m->nbeam; ++b) {
+                    int touch = slot[m->bmNode[2 * b]] >= 0 || slot[m->bmNode[2 * b + 1]] >= 0;
+                    if (touch) q = fmax(q, m->mat[m->bmMat[b]].E[0] / m->bmL0[b]);
+                }
+                p = q > 0.0 ? 10.0 * q : 1e9;
+            }
+        }
+        c->penalty = p;
+    }
+    /* nodes without a face (beam ends) get the mean area for their spring only */
+    double meanA = 0.0;
+    int na = 0;
+    for (int q = 0; q < c->n; ++q)
+        if (c->area[q] > 0.0) {
+            meanA += c->area[q];
+            ++na;
+        }
+    meanA = na ? meanA / na : 0.0;
+    if (na == 0) {
+        double L = 0.0;
+        int nb = 0;
+        for (int b = 0; b < m->nbeam; ++b) {
+            L += m->bmL0[b];
+            ++nb;
+        }
+        meanA = nb ? pow(L / nb, 2.0) : 1e-4;
+    }
+    for (int q = 0; q < c->n; ++q) c->k[q] = p * (c->area[q] > 0.0 ? c->area[q] : meanA);
+    wsFree(slot);
+    return ws_ok;
+}
+
+/* One rigid face: normal n (unit), penetration pen > 0, stick spring s (3). */
+static double faceForce(double k, double mu, const double n[3], double pen, const double v[3],
+                        double s[3], double dt, double f[3], double *elastic, double *dissipated)
+{
+    double fn = k * pen;
+    /* tangential velocity and stick spring kept in the tangent plane */
+    double vn = wsDot3(v, n), sn = wsDot3(s, n);
+    double st[3];
+    for (int j = 0; j < 3; ++j) st[j] = s[j] - sn * n[j] + dt * (v[j] - vn * n[j]);
+    double ft[3] = {-k * st[0], -k * st[1], -k * st[2]};
+    double ftn = wsNorm3(ft), lim = mu * fn;
+    if (ftn > lim) {
+        /* slip: return to the Coulomb cone, the excess stretch is dissipated */
+        double r = ftn > 0.0 ? lim / ftn : 0.0;
+        double sNew = wsNorm3(st) * r;
+        *dissipated += lim * (wsNorm3(st) - sNew);
+        for (int j = 0; j < 3; ++j) {
+            ft[j] *= r;
+            st[j] *= r;
+        }
+    }
+    for (int j = 0; j < 3; ++j) {
+        s[j] = st[j];
+        f[j] = fn * n[j] + ft[j];
+    }
+    *elastic += 0.5 * k * pen * pen + 0.5 * k * wsDot3(st, st);
+    return fn;
+}
+
+static void releaseSpring(double k, double s[3], double *dissipated)
+{
+    double e = 0.5 * k * wsDot3(s, s);
+    if (e > 0.0) *dissipated += e;
+    s[0] = s[1] = s[2] = 0.0;
+}
+
+void wsContact_Apply(wsModel *m, double dt)
+{
+    wsContact *c = &m->contact;
+    if (!c->present) return;
+    double elastic = 0.0, area = 0.0, diss = 0.0;
+    double Z = c->groundZ;
+    for (int q = 0; q < c->n; ++q) {
+        int i = c->node[q];
+        double v[3] = {m->vx[i], m->vy[i], m->vz[i]};
+        double f[3], fnTot = 0.0, k = c->k[q];
+        /* ground plane z = Z */
+        double pen = Z - m->z[i];
+        if (pen > 0.0) {
+            const double n[3] = {0, 0, 1};
+            fnTot += faceForce(k, c->mu, n, pen, v, c->sg + 3 * q, dt, f, &elastic, &diss);
+            m->fix[i] += f[0];
+            m->fiy[i] += f[1];
+            m->fiz[i] += f[2];
+        } else {
+            releaseSpring(k, c->sg + 3 * q, &diss);
+        }
+        /* step x >= x0, Z <= z <= Z + h: pushed out through the nearer face */
+        int inStep = 0;
+        if (c->obstacle) {
+            double top = Z + c->obsH - m->z[i], front = m->x[i] - c->obsX;
+            if (top > 0.0 && front > 0.0) {
+                inStep = 1;
+                double nTop[3] = {0, 0, 1}, nFront[3] = {-1, 0, 0};
+                const double *n = top <= front ? nTop : nFront;
+                double p2 = top <= front ? top : front;
+                fnTot += faceForce(k, c->obsMu, n, p2, v, c->so + 3 * q, dt, f, &elastic, &diss);
+                m->fix[i] += f[0];
+                m->fiy[i] += f[1];
+                m->fiz[i] += f[2];
+            }
+        }
+        if (!inStep) releaseSpring(k, c->so + 3 * q, &diss);
+        c->fn[q] = fnTot;
+        if (fnTot > 0.0) area += c->area[q];
+    }
+    c->elasticEnergy = elastic;
+    c->frictionDissipated += diss;
+    c->areaInContact = area;
+}

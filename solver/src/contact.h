@@ -1,0 +1,13 @@
+/* Penalty contact of the CONTACT nodes with the rigid ground and step,
+ * regularised Coulomb friction, contact area from tributary areas. */
+#ifndef WS_CONTACT_H
+#define WS_CONTACT_H
+#include "model.h"
+
+/* Tributary areas and penalty stiffness (after the elements are set up). */
+wsStatus wsContact_Setup(wsModel *m);
+/* Add contact forces at the current positions (velocities at n-1/2) to the
+ * nodal forces; updates the stick springs, energies and contact area. */
+void wsContact_Apply(wsModel *m, double dt);
+
+#endif

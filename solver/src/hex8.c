@@ -1,0 +1,199 @@
+#include "hex8.h"
+#include <math.h>
+#include <string.h>
+#include "la.h"
+
+static const double XI[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+
+/* dN_a/dxi_i at (p0, p1, p2) for the trilinear brick */
+static void parentDerivatives(const double p[3], double d[8][3])
+{
+    for (int a = 0; a < 8; ++a) {
+        double s = 1.0 + XI[a][0] * p[0], t = 1.0 + XI[a][1] * p[1], u = 1.0 + XI[a][2] * p[2];
+        d[a][0] = 0.125 * XI[a][0] * t * u;
+        d[a][1] = 0.125 * XI[a][1] * s * u;
+        d[a][2] = 0.125 * XI[a][2] * s * t;
+    }
+}
+
+/* J_ij = dX_j / dxi_i; returns det J and its inverse */
+static double jacobian(const double X[24], double d[8][3], double jinv[9])
+{
+    double j[9] = {0};
+    for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k) j[3 * i + k] += d[a][i] * X[3 * a + k];
+    return wsInv3(j, jinv);
+}
+
+/* one column block of the strain-displacement matrix: g = dN/dX of a field,
+ * written into columns col..col+2 of B (6 x ncol), Voigt 11 22 33 12 23 31 */
+static void bBlock(double *B, int ncol, int col, const double g[3])
+{
+    B[0 * ncol + col] = g[0];
+    B[1 * ncol + col + 1] = g[1];
+    B[2 * ncol + col + 2] = g[2];
+    B[3 * ncol + col] = g[1];
+    B[3 * ncol + col + 1] = g[0];
+    B[4 * ncol + col + 1] = g[2];
+    B[4 * ncol + col + 2] = g[1];
+    B[5 * ncol + col] = g[2];
+    B[5 * ncol + col + 2] = g[0];
+}
+
+int wsHex8_Stiffness(const double X[24], const double Cg[36], double K[576], double dN[24],
+                     double *vol)
+{
+    /* Wilson-Taylor incompatible modes: u = N_a u_a + P_k alpha_k with
+     * P_k = 1 - xi_k^2; the mode gradients use the centre Jacobian J0 and the
+     * factor det J0 / det J (Taylor, Beresford & Wilson 1976), so that their
+     * integral vanishes and the patch test is passed. The 9 modes are condensed:
+     * K = Kuu - Kua Kaa^-1 Kau. 2x2x2 Gauss quadrature. */
+    double kuu[576], kua[24 * 9], kaa[81], kaai[81];
+    memset(kuu, 0, sizeof kuu);
+    memset(kua, 0, sizeof kua);
+    memset(kaa, 0, sizeof kaa);
+    double d[8][3], j0inv[9];
+    const double c0[3] = {0, 0, 0};
+    parentDerivatives(c0, d);
+    double det0 = jacobian(X, d, j0inv);
+    if (!(det0 > 0.0)) return 1;
+    for (int a = 0; a < 8; ++a)
+        for (int k = 0; k < 3; ++k)
+            dN[3 * a + k] = j0inv[3 * k] * d[a][0] + j0inv[3 * k + 1] * d[a][1] + j0inv[3 * k + 2] * d[a][2];
+    double g = 1.0 / sqrt(3.0), v = 0.0;
+    for (int gp = 0; gp < 8; ++gp) {
+        double p[3] = {XI[gp][0] * g, XI[gp][1] * g, XI[gp][2] * g}, jinv[9];
+        parentDerivatives(p, d);
+        double det = jacobian(X, d, jinv);
+        if (!(det > 0.0)) return 1;
+        v += det;
+        double B[6 * 24] = {0}, G[6 * 9] = {0};
+        for (int a = 0; a < 8; ++a) {
+            double gr[3];
+            for (int k = 0; k < 3; ++k) gr[k] = jinv[3 * k] * d[a][0] + jinv[3 * k + 1] * d[a][1] + jinv[3 * k + 2] * d[a][2];
+            bBlock(B, 24, 3 * a, gr);
+        }
+        for (int m = 0; m < 3; ++m) {
+            double dp[3] = {0, 0, 0}, gr[3];
+            dp[m] = -2.0 * p[m];
+            for (int k = 0; k < 3; ++k) gr[k] = (j0inv[3 * k] * dp[0] + j0inv[3 * k + 1] * dp[1] + j0inv[3 * k + 2] * dp[2]) * det0 / det;
+            bBlock(G, 9, 3 * m, gr);
+        }
+        double CB[6 * 24], CG[6 * 9];
+        for (int i = 0; i < 6; ++i) {
+            for (int c = 0; c < 24; ++c) {
+                double s = 0.0;
+                for (int k = 0; k < 6; ++k) s += Cg[6 * i + k] * B[k * 24 + c];
+                CB[i * 24 + c] = s;
+            }
+            for (int c = 0; c < 9; ++c) {
+                double s = 0.0;
+                for (int k = 0; k < 6; ++k) s += Cg[6 * i + k] * G[k * 9 + c];
+                CG[i * 9 + c] = s;
+            }
+        }
+        for (int r = 0; r < 24; ++r) {
+            for (int c = 0; c < 24; ++c) {
+                double s = 0.0;
+                for (int k = 0; k < 6; ++k) s += B[k * 24 + r] * CB[k * 24 + c];
+                kuu[r * 24 + c] += s * det;
+            }
+            for (int c = 0; c < 9; ++c) {
+                double s = 0.0;
+                for (int k = 0; k < 6; ++k) s += B[k * 24 + r] * CG[k * 9 + c];
+                kua[r * 9 + c] += s * det;
+            }
+        }
+        for (int r = 0; r < 9; ++r)
+            for (int c = 0; c < 9; ++c) {
+                double s = 0.0;
+                for (int k = 0; k < 6; ++k) s += G[k * 9 + r] * CG[k * 9 + c];
+                kaa[r * 9 + c] += s * det;
+            }
+    }
+    if (!wsCholeskyInverse(kaa, 9, kaai)) return 1;
+    for (int r = 0; r < 24; ++r) {
+        double t[9];
+        for (int c = 0; c < 9; ++c) {
+            double s = 0.0;
+            for (int k = 0; k < 9; ++k) s += kua[r * 9 + k] * kaai[k * 9 + c];
+            t[c] = s;
+        }
+        for (int c = 0; c < 24; ++c) {
+            double s = 0.0;
+            for (int k = 0; k < 9; ++k) s += t[k] * kua[c * 9 + k];
+            K[r * 24 + c] = kuu[r * 24 + c] - s;
+        }
+    }
+    /* exact symmetry keeps the energy bookkeeping clean */
+    for (int r = 0; r < 24; ++r)
+        for (int c = r + 1; c < 24; ++c) {
+            double s = 0.5 * (K[r * 24 + c] + K[c * 24 + r]);
+            K[r * 24 + c] = K[c * 24 + r] = s;
+        }
+    *vol = v;
+    return 0;
+}
+
+static void localDisplacement(const double x[24], const double Xr[24], const double R[9], double u[24])
+{
+    double xc[3] = {0, 0, 0};
+    for (int a = 0; a < 8; ++a)
+        for (int k = 0; k < 3; ++k) xc[k] += 0.125 * x[3 * a + k];
+    for (int a = 0; a < 8; ++a) {
+        double r[3] = {x[3 * a] - xc[0], x[3 * a + 1] - xc[1], x[3 * a + 2] - xc[2]}, l[3];
+        wsMatTVec3(R, r, l);
+        for (int k = 0; k < 3; ++k) u[3 * a + k] = l[k] - Xr[3 * a + k];
+    }
+}
+
+int wsHex8_Force(const double x[24], const double Xr[24], const double dN[24],
+                 const double K[576], double f[24], double R[9], double *energy)
+{
+    /* F = sum_a x_a (dN_a/dX)^T at the centre; R from F = R U */
+    double F[9] = {0};
+    for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) F[3 * i + j] += x[3 * a + i] * dN[3 * a + j];
+    if (wsPolarRotation(F, R) < 0) return 1;
+    double u[24], fl[24];
+    localDisplacement(x, Xr, R, u);
+    /* f_local = K u ; strain energy u.K.u/2 */
+    double e = 0.0;
+    for (int r = 0; r < 24; ++r) {
+        const double *kr = K + 24 * r;
+        double s = 0.0;
+        for (int c = 0; c < 24; ++c) s += kr[c] * u[c];
+        fl[r] = s;
+        e += s * u[r];
+    }
+    *energy = 0.5 * e;
+    /* back to the current frame; the element pulls its nodes: -R K u */
+    for (int a = 0; a < 8; ++a) {
+        double g[3];
+        wsMatVec3(R, fl + 3 * a, g);
+        f[3 * a] = -g[0];
+        f[3 * a + 1] = -g[1];
+        f[3 * a + 2] = -g[2];
+    }
+    return 0;
+}
+
+void wsHex8_Strain(const double x[24], const double Xr[24], const double dN[24],
+                   const double R[9], double eps[6])
+{
+    double u[24];
+    localDisplacement(x, Xr, R, u);
+    memset(eps, 0, 6 * sizeof(double));
+    for (int a = 0; a < 8; ++a) {
+        const double *g = dN + 3 * a, *ua = u + 3 * a;
+        eps[0] += g[0] * ua[0];
+        eps[1] += g[1] * ua[1];
+        eps[2] += g[2] * ua[2];
+        eps[3] += g[1] * ua[0] + g[0] * ua[1];
+        eps[4] += g[2] * ua[1] + g[1] * ua[2];
+        eps[5] += g[2] * ua[0] + g[0] * ua[2];
+    }
+}

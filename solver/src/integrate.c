@@ -1,0 +1,423 @@
+#include "integrate.h"
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "beam2.h"
+#include "contact.h"
+#include "hex8.h"
+#include "hub.h"
+#include "la.h"
+#include "material.h"
+#include "shell4.h"
+
+struct wsWork {
+    double *hexX, *hexF;          /* gathered coordinates, element forces (24 per) */
+    double *shX, *shR, *shF, *shM;  /* shells: 12, 36, 12, 12 per */
+    double *bmX, *bmR, *bmF, *bmM;  /* beams: 6, 18, 6, 6 per */
+    double *vox, *voy, *voz, *wox, *woy, *woz; /* velocities at n-1/2 */
+    double *fex, *fey, *fez, *mex, *mey, *mez; /* external loads and gravity */
+    double hubVo[3], hubWo;                    /* hub velocity and spin at n-1/2 */
+};
+
+wsWork *wsCreateWork(const wsModel *m)
+{
+    wsWork *w = wsAlloc(1, sizeof(wsWork));
+    w->hexX = wsAlloc((size_t)m->nhex * 24, sizeof(double));
+    w->hexF = wsAlloc((size_t)m->nhex * 24, sizeof(double));
+    w->shX = wsAlloc((size_t)m->nshell * 12, sizeof(double));
+    w->shR = wsAlloc((size_t)m->nshell * 36, sizeof(double));
+    w->shF = wsAlloc((size_t)m->nshell * 12, sizeof(double));
+    w->shM = wsAlloc((size_t)m->nshell * 12, sizeof(double));
+    w->bmX = wsAlloc((size_t)m->nbeam * 6, sizeof(double));
+    w->bmR = wsAlloc((size_t)m->nbeam * 18, sizeof(double));
+    w->bmF = wsAlloc((size_t)m->nbeam * 6, sizeof(double));
+    w->bmM = wsAlloc((size_t)m->nbeam * 6, sizeof(double));
+    double **a[] = {&w->vox, &w->voy, &w->voz, &w->wox, &w->woy, &w->woz,
+                    &w->fex, &w->fey, &w->fez, &w->mex, &w->mey, &w->mez};
+    for (size_t k = 0; k < sizeof a / sizeof a[0]; ++k) *a[k] = wsAlloc((size_t)m->nn, sizeof(double));
+    return w;
+}
+
+void wsDestroyWork(wsWork *w)
+{
+    if (!w) return;
+    double *a[] = {w->hexX, w->hexF, w->shX, w->shR, w->shF, w->shM, w->bmX, w->bmR, w->bmF, w->bmM,
+                   w->vox, w->voy, w->voz, w->wox, w->woy, w->woz, w->fex, w->fey, w->fez, w->mex, w->mey, w->mez};
+    for (size_t k = 0; k < sizeof a / sizeof a[0]; ++k) wsFree(a[k]);
+    wsFree(w);
+}
+
+int wsModel_Phase(const wsModel *m, double t) { return t < m->control.settleTime ? 0 : 1; }
+
+double wsModel_LoadFactor(const wsModel *m, double t)
+{
+    /* settling: load and gravity ramped over the first half, held after */
+    double ts = m->control.settleTime;
+    if (ts <= 0.0) return 1.0;
+    double r = t / (0.5 * ts);
+    return r > 1.0 ? 1.0 : r;
+}
+
+static double ramp(double t, double start, double length)
+{
+    if (t < start) return 0.0;
+    if (length <= 0.0) return 1.0;
+    double r = (t - start) / length;
+    return r > 1.0 ? 1.0 : r;
+}
+
+static void nodeRotation(const wsModel *m, int i, double r[9])
+{
+    double q[4] = {m->qw[i], m->qx[i], m->qy[i], m->qz[i]};
+    wsQuatToMatrix(q, r);
+}
+
+wsStatus wsModel_InternalForces(wsModel *m, wsWork *w)
+{
+    double t0 = wsWallClock();
+    for (int i = 0; i < m->nn; ++i) m->fix[i] = m->fiy[i] = m->fiz[i] = m->mix[i] = m->miy[i] = m->miz[i] = 0.0;
+    /* gather */
+    for (int h = 0; h < m->nhex; ++h) {
+        const int *n = m->hexNode + 8 * h;
+        double *x = w->hexX + 24 * h;
+        for (int a = 0; a < 8; ++a) {
+            x[3 * a] = m->x[n[a]];
+            x[3 * a + 1] = m->y[n[a]];
+            x[3 * a + 2] = m->z[n[a]];
+        }
+    }
+    for (int s = 0; s < m->nshell; ++s) {
+        const int *n = m->shNode + 4 * s;
+        for (int a = 0; a < 4; ++a) {
+            w->shX[12 * s + 3 * a] = m->x[n[a]];
+            w->shX[12 * s + 3 * a + 1] = m->y[n[a]];
+            w->shX[12 * s + 3 * a + 2] = m->z[n[a]];
+            nodeRotation(m, n[a], w->shR + 36 * s + 9 * a);
+        }
+    }
+    for (int b = 0; b < m->nbeam; ++b) {
+        const int *n = m->bmNode + 2 * b;
+        for (int a = 0; a < 2; ++a) {
+            w->bmX[6 * b + 3 * a] = m->x[n[a]];
+            w->bmX[6 * b + 3 * a + 1] = m->y[n[a]];
+            w->bmX[6 * b + 3 * a + 2] = m->z[n[a]];
+            nodeRotation(m, n[a], w->bmR + 18 * b + 9 * a);
+        }
+    }
+    double t1 = wsWallClock();
+    /* element kernels */
+    int bad = -1, badType = 0;
+    double ie = 0.0;
+    for (int h = 0; h < m->nhex; ++h) {
+        if (wsHex8_Force(w->hexX + 24 * h, m->hexXr + 24 * h, m->hexDn + 24 * h, m->hexK + 576 * h,
+                         w->hexF + 24 * h, m->hexR + 9 * h, &m->hexEnergy[h]) && bad < 0) {
+            bad = h;
+            badType = 0;
+        }
+        ie += m->hexEnergy[h];
+    }
+    for (int s = 0; s < m->nshell; ++s) {
+        if (wsShell4_Force(w->shX + 12 * s, w->shR + 36 * s, m->shXl + 12 * s, m->shE0 + 9 * s,
+                           m->shK + 576 * s, w->shF + 12 * s, w->shM + 12 * s, &m->shEnergy[s]) && bad < 0) {
+            bad = s;
+            badType = 1;
+        }
+        ie += m->shEnergy[s];
+    }
+    for (int b = 0; b < m->nbeam; ++b) {
+        if (wsBeam2_Force(w->bmX + 6 * b, w->bmR + 18 * b, m->bmE0 + 9 * b, m->bmL0[b],
+                          m->bmK + 144 * b, w->bmF + 6 * b, w->bmM + 6 * b, &m->bmEnergy[b]) && bad < 0) {
+            bad = b;
+            badType = 2;
+        }
+        ie += m->bmEnergy[b];
+    }
+    m->ie = ie;
+    double t2 = wsWallClock();
+    /* scatter */
+    for (int h = 0; h < m->nhex; ++h) {
+        const int *n = m->hexNode + 8 * h;
+        const double *f = w->hexF + 24 * h;
+        for (int a = 0; a < 8; ++a) {
+            m->fix[n[a]] += f[3 * a];
+            m->fiy[n[a]] += f[3 * a + 1];
+            m->fiz[n[a]] += f[3 * a + 2];
+        }
+    }
+    for (int s = 0; s < m->nshell; ++s) {
+        const int *n = m->shNode + 4 * s;
+        const double *f = w->shF + 12 * s, *mo = w->shM + 12 * s;
+        for (int a = 0; a < 4; ++a) {
+            m->fix[n[a]] += f[3 * a];
+            m->fiy[n[a]] += f[3 * a + 1];
+            m->fiz[n[a]] += f[3 * a + 2];
+            m->mix[n[a]] += mo[3 * a];
+            m->miy[n[a]] += mo[3 * a + 1];
+            m->miz[n[a]] += mo[3 * a + 2];
+        }
+    }
+    for (int b = 0; b < m->nbeam; ++b) {
+        const int *n = m->bmNode + 2 * b;
+        const double *f = w->bmF + 6 * b, *mo = w->bmM + 6 * b;
+        for (int a = 0; a < 2; ++a) {
+            m->fix[n[a]] += f[3 * a];
+            m->fiy[n[a]] += f[3 * a + 1];
+            m->fiz[n[a]] += f[3 * a + 2];
+            m->mix[n[a]] += mo[3 * a];
+            m->miy[n[a]] += mo[3 * a + 1];
+            m->miz[n[a]] += mo[3 * a + 2];
+        }
+    }
+    double t3 = wsWallClock();
+    m->prof.gather += t1 - t0;
+    m->prof.kernel += t2 - t1;
+    m->prof.scatter += t3 - t2;
+    if (bad >= 0) {
+        static const char *const what[] = {"hexahedron", "shell", "beam"};
+        int e = badType == 0 ? m->hexElem[bad] : badType == 1 ? m->shElem[bad] : m->bmElem[bad];
+        snprintf(m->failReason, sizeof m->failReason, "negative Jacobian (inverted %s element %ld) at t = %.6g s",
+                 what[badType], m->mesh.elemLabel[e], m->t);
+        return ws_errRun;
+    }
+    return ws_ok;
+}
+
+/* Loads and gravity at t (no damping: that depends on the velocity). */
+static void externalForces(wsModel *m, wsWork *w, double t)
+{
+    double g = m->control.gravity * wsModel_LoadFactor(m, t);
+    for (int i = 0; i < m->nn; ++i) {
+        w->fex[i] = w->fey[i] = 0.0;
+        /* gravity on the physical mass: mass scaling must not add weight */
+        w->fez[i] = -g * m->massPhys[i];
+        w->mex[i] = w->mey[i] = w->mez[i] = 0.0;
+    }
+    for (int k = 0; k < m->nload; ++k) {
+        const wsLoad *l = &m->load[k];
+        const wsSet *set = &m->mesh.sets[l->set];
+        double f = l->force * ramp(t, l->start, l->ramp);
+        double *dst[6] = {w->fex, w->fey, w->fez, w->mex, w->mey, w->mez};
+        for (int q = 0; q < set->n; ++q) dst[l->dof][set->idx[q]] += f;
+    }
+}
+
+/* v^{n+1/2} = v^{n-1/2} + dt (f - c m v^{n-1/2}) / m on every free node */
+static void velocities(wsModel *m, wsWork *w, double dt, double c)
+{
+    for (int i = 0; i < m->nn; ++i) {
+        w->vox[i] = m->vx[i];
+        w->voy[i] = m->vy[i];
+        w->voz[i] = m->vz[i];
+        w->wox[i] = m->wx[i];
+        w->woy[i] = m->wy[i];
+        w->woz[i] = m->wz[i];
+        m->fx[i] = m->fix[i] + w->fex[i];
+        m->fy[i] = m->fiy[i] + w->fey[i];
+        m->fz[i] = m->fiz[i] + w->fez[i];
+        m->mx[i] = m->mix[i] + w->mex[i];
+        m->my[i] = m->miy[i] + w->mey[i];
+        m->mz[i] = m->miz[i] + w->mez[i];
+        if (!m->active[i] || m->hubNode[i] || m->mass[i] <= 0.0) continue;
+        double im = 1.0 / m->mass[i];
+        m->vx[i] += dt * (m->fx[i] * im - c * m->vx[i]);
+        m->vy[i] += dt * (m->fy[i] * im - c * m->vy[i]);
+        m->vz[i] += dt * (m->fz[i] * im - c * m->vz[i]);
+        if (m->hasRot[i] && m->jrot[i] > 0.0) {
+            /* isotropic rotary inertia: J w' = M (no gyroscopic term) */
+            double ij = 1.0 / m->jrot[i];
+            m->wx[i] += dt * (m->mx[i] * ij - c * m->wx[i]);
+            m->wy[i] += dt * (m->my[i] * ij - c * m->wy[i]);
+            m->wz[i] += dt * (m->mz[i] * ij - c * m->wz[i]);
+        }
+    }
+}
+
+/* Prescribed DOFs (later *BOUNDARY cards win) and the hub. */
+static void boundaryConditions(wsModel *m, double t, double dt, double loadFactor, double c)
+{
+    for (int b = 0; b < m->nbc; ++b) {
+        const wsBoundary *bc = &m->bc[b];
+        const wsSet *set = &m->mesh.sets[bc->set];
+        double vPresc = bc->value * ramp(t + 0.5 * dt, bc->start, bc->ramp);
+        double uNext = bc->value * ramp(t + dt, bc->start, bc->ramp);
+        for (int q = 0; q < set->n; ++q) {
+            int i = set->idx[q];
+            double *x[3] = {&m->x[i], &m->y[i], &m->z[i]}, X[3] = {m->X[i], m->Y[i], m->Z[i]};
+            double *v[6] = {&m->vx[i], &m->vy[i], &m->vz[i], &m->wx[i], &m->wy[i], &m->wz[i]};
+            for (int k = 0; k < 6; ++k) {
+                if (!(bc->dofMask & (1 << k))) continue;
+                if (bc->velocity || k >= 3) *v[k] = bc->velocity ? vPresc : 0.0;
+                else *v[k] = (X[k] + uNext - *x[k]) / dt;
+            }
+        }
+    }
+    if (m->hub.present) {
+        wsHub_Advance(m, t, dt, loadFactor, c);
+        const wsSet *set = &m->mesh.sets[m->hub.set];
+        double ct = cos(m->hub.theta), st = sin(m->hub.theta);
+        for (int q = 0; q < set->n; ++q) {
+            int i = set->idx[q];
+            double rx = m->X[i] - m->hub.C0[0], ry = m->Y[i] - m->hub.C0[1], rz = m->Z[i] - m->hub.C0[2];
+            double nx = m->hub.c[0] + ct * rx + st * rz, ny = m->hub.c[1] + ry, nz = m->hub.c[2] - st * rx + ct * rz;
+            m->vx[i] = (nx - m->x[i]) / dt;
+            m->vy[i] = (ny - m->y[i]) / dt;
+            m->vz[i] = (nz - m->z[i]) / dt;
+            if (m->hasRot[i]) {
+                m->wx[i] = 0.0;
+                m->wy[i] = m->hub.w;
+                m->wz[i] = 0.0;
+            }
+        }
+    }
+}
+
+/* Energies at t^n with v^n = (v^{n-1/2} + v^{n+1/2})/2; reactions at
+ * prescribed DOFs r = m a - f; work of loads, gravity, reactions and hub. */
+static void energies(wsModel *m, wsWork *w, double dt, double c)
+{
+    double ke = 0.0, work = 0.0, damp = 0.0;
+    double hubF[3] = {0, 0, 0}, hubT = 0.0;
+    for (int i = 0; i < m->nn; ++i) {
+        m->rx[i] = m->ry[i] = m->rz[i] = 0.0;
+        if (!m->active[i]) continue;
+        double mi = m->mass[i];
+        double vm[3] = {0.5 * (w->vox[i] + m->vx[i]), 0.5 * (w->voy[i] + m->vy[i]), 0.5 * (w->voz[i] + m->vz[i])};
+        ke += 0.5 * mi * wsDot3(vm, vm);
+        work += dt * (w->fex[i] * vm[0] + w->fey[i] * vm[1] + w->fez[i] * vm[2]);
+        int constrained = m->hubNode[i] || m->fixMask[i];
+        double r[3] = {0, 0, 0};
+        if (constrained) {
+            double a[3] = {(m->vx[i] - w->vox[i]) / dt, (m->vy[i] - w->voy[i]) / dt, (m->vz[i] - w->voz[i]) / dt};
+            double f[3] = {m->fx[i], m->fy[i], m->fz[i]};
+            for (int k = 0; k < 3; ++k) {
+                int fixed = m->hubNode[i] || (m->fixMask[i] & (1 << k));
+                if (fixed) r[k] = mi * a[k] - f[k];
+                else damp += dt * c * mi * (k == 0 ? w->vox[i] : k == 1 ? w->voy[i] : w->voz[i]) * vm[k];
+            }
+            m->rx[i] = r[0];
+            m->ry[i] = r[1];
+            m->rz[i] = r[2];
+            work += dt * wsDot3(r, vm);
+        } else {
+            damp += dt * c * mi * (w->vox[i] * vm[0] + w->voy[i] * vm[1] + w->voz[i] * vm[2]);
+        }
+        if (m->hasRot[i]) {
+            double j = m->jrot[i];
+            double wm[3] = {0.5 * (w->wox[i] + m->wx[i]), 0.5 * (w->woy[i] + m->wy[i]), 0.5 * (w->woz[i] + m->wz[i])};
+            ke += 0.5 * j * wsDot3(wm, wm);
+            work += dt * (w->mex[i] * wm[0] + w->mey[i] * wm[1] + w->mez[i] * wm[2]);
+            double rr[3] = {0, 0, 0};
+            double wo[3] = {w->wox[i], w->woy[i], w->woz[i]}, wn[3] = {m->wx[i], m->wy[i], m->wz[i]};
+            double mo[3] = {m->mx[i], m->my[i], m->mz[i]};
+            for (int k = 0; k < 3; ++k) {
+                int fixed = m->hubNode[i] || (m->fixMask[i] & (1 << (k + 3)));
+                if (fixed) rr[k] = j * (wn[k] - wo[k]) / dt - mo[k];
+                else damp += dt * c * j * wo[k] * wm[k];
+            }
+            work += dt * wsDot3(rr, wm);
+            if (m->hubNode[i]) hubT += rr[1];
+        }
+        if (m->hubNode[i]) {
+            /* torque about +y of the reaction, lever arm from the hub centre */
+            double px = m->x[i] - m->hub.c[0], pz = m->z[i] - m->hub.c[2];
+            hubT += pz * r[0] - px * r[2];
+            for (int k = 0; k < 3; ++k) hubF[k] += r[k];
+        }
+    }
+    if (m->hub.present) {
+        /* the hub's own mass and inertia */
+        wsHub *h = &m->hub;
+        double vm[3], a[3], wm = 0.5 * (w->hubWo + h->w), alpha = (h->w - w->hubWo) / dt;
+        for (int k = 0; k < 3; ++k) {
+            vm[k] = 0.5 * (w->hubVo[k] + h->v[k]);
+            a[k] = (h->v[k] - w->hubVo[k]) / dt;
+        }
+        ke += 0.5 * h->mass * wsDot3(vm, vm) + 0.5 * h->inertia * wm * wm;
+        work += dt * (h->mass * wsDot3(a, vm) + h->inertia * alpha * wm);
+        h->fx = hubF[0] + h->mass * a[0];
+        h->fy = hubF[1] + h->mass * a[1];
+        h->torque = hubT + h->inertia * alpha;
+    }
+    m->ke = ke;
+    m->work += work;
+    m->dampE += damp;
+}
+
+static void positions(wsModel *m, double dt)
+{
+    for (int i = 0; i < m->nn; ++i) {
+        if (!m->active[i] || m->hubNode[i]) continue;
+        m->x[i] += dt * m->vx[i];
+        m->y[i] += dt * m->vy[i];
+        m->z[i] += dt * m->vz[i];
+        if (m->hasRot[i]) {
+            double q[4] = {m->qw[i], m->qx[i], m->qy[i], m->qz[i]};
+            double th[3] = {dt * m->wx[i], dt * m->wy[i], dt * m->wz[i]};
+            wsQuatRotate(q, th);
+            m->qw[i] = q[0];
+            m->qx[i] = q[1];
+            m->qy[i] = q[2];
+            m->qz[i] = q[3];
+        }
+    }
+    wsHub_Place(m);
+}
+
+wsStatus wsModel_Step(wsModel *m, wsWork *w, int advance)
+{
+    double dt = m->dt, t = m->t;
+    int phase = wsModel_Phase(m, t);
+    double c = phase == 0 ? m->control.damping : m->control.driveDamping;
+    double lf = wsModel_LoadFactor(m, t);
+    wsStatus s = wsModel_InternalForces(m, w);
+    if (s) return s;
+    double t0 = wsWallClock();
+    wsContact_Apply(m, dt);
+    /* measures at t^n: contact forces at x^n, hub still at its pose at n */
+    for (int k = 0; k < 3; ++k) m->hubPosN[k] = m->hub.present ? m->hub.c[k] : 0.0;
+    wsHub_Deflections(m, &m->lateral, &m->torsional);
+    double t1 = wsWallClock();
+    externalForces(m, w, t);
+    velocities(m, w, dt, c);
+    double t2 = wsWallClock();
+    for (int k = 0; k < 3; ++k) w->hubVo[k] = m->hub.v[k];
+    w->hubWo = m->hub.w;
+    boundaryConditions(m, t, dt, lf, c);
+    double t3 = wsWallClock();
+    m->hub.fz = 0.0;
+    if (m->hub.present) {
+        const wsSet *set = &m->mesh.sets[m->hub.set];
+        for (int q = 0; q < set->n; ++q) m->hub.fz += m->fiz[set->idx[q]];
+    }
+    energies(m, w, dt, c);
+    m->ce = m->contact.elasticEnergy;
+    m->fricE = m->contact.frictionDissipated;
+    if (advance) positions(m, dt);
+    double t4 = wsWallClock();
+    m->prof.contact += t1 - t0;
+    m->prof.accel += t2 - t1;
+    m->prof.bc += t3 - t2;
+    m->prof.update += t4 - t3;
+    return ws_ok;
+}
+
+void wsModel_HexStrains(const wsModel *m, double *eps6)
+{
+    for (int h = 0; h < m->nhex; ++h) {
+        double x[24], eg[6], q[36];
+        const int *n = m->hexNode + 8 * h;
+        for (int a = 0; a < 8; ++a) {
+            x[3 * a] = m->x[n[a]];
+            x[3 * a + 1] = m->y[n[a]];
+            x[3 * a + 2] = m->z[n[a]];
+        }
+        wsHex8_Strain(x, m->hexXr + 24 * h, m->hexDn + 24 * h, m->hexR + 9 * h, eg);
+        /* corotated global axes to material axes: eps_m = Q eps */
+        wsStrainTransform(m->hexAxes + 9 * h, q);
+        for (int i = 0; i < 6; ++i) {
+            double s = 0.0;
+            for (int k = 0; k < 6; ++k) s += q[6 * i + k] * eg[k];
+            eps6[6 * h + i] = s;
+        }
+    }
+}

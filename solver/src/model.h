@@ -1,0 +1,135 @@
+/* The model: every field of the simulation, structure-of-arrays of double. */
+#ifndef WS_MODEL_H
+#define WS_MODEL_H
+#include "material.h"
+#include "mesh.h"
+
+typedef struct wsControlDef {
+    double settleTime, driveTime;  /* s */
+    double damping, driveDamping;  /* 1/s, mass proportional */
+    double dtTarget;               /* s, 0: none */
+    double gravity;                /* m/s^2 along -z */
+    double energyTol, safety;
+    long maxSteps;
+} wsControlDef;
+
+typedef struct wsOutputDef {
+    double historyDt, strainDt;   /* s, 0: default */
+    int strains, frames, nodes, elements;
+    int watchSet;                 /* index in mesh sets or -1 */
+} wsOutputDef;
+
+typedef struct wsBoundary {
+    int set;          /* node set index */
+    int dofMask;      /* bit k: DOF k+1 */
+    double value, ramp, start;
+    int velocity;
+} wsBoundary;
+
+typedef struct wsLoad {
+    int set, dof;
+    double force, ramp, start;
+} wsLoad;
+
+typedef struct wsHub {
+    int present, set;
+    double mass, load, omega, vx, vy, ramp, inertia;
+    double C0[3];          /* reference centre */
+    /* state */
+    double c[3], v[3], theta, w;  /* centre, velocity (n+1/2), angle, spin (n+1/2) */
+    double massTotal, inertiaTotal;
+    double fx, fy, fz, torque;    /* reported forces at the last step */
+} wsHub;
+
+typedef struct wsContact {
+    int present, set;
+    int n;
+    int *node;
+    double *area;     /* tributary area, m^2 */
+    double *k;        /* penalty stiffness, N/m */
+    double *sg, *so;  /* stick springs (3 per node) ground, obstacle */
+    double *fn;       /* normal force of the last step (N) */
+    int groundPresent;
+    double groundZ, mu, penalty;
+    int obstacle;
+    double obsX, obsH, obsMu;
+    /* results of the last step */
+    double areaInContact, elasticEnergy, frictionDissipated;
+} wsContact;
+
+typedef struct wsProfile {
+    double gather, kernel, scatter, contact, accel, bc, update, output, total;
+} wsProfile;
+
+struct wsModel {
+    wsDeck deck;
+    wsMesh mesh;
+    int nmat;
+    wsMaterial *mat;
+
+    /* nodes */
+    int nn;
+    double *X, *Y, *Z;        /* reference */
+    double *x, *y, *z;        /* current */
+    double *vx, *vy, *vz;     /* velocity at n+1/2 */
+    double *fx, *fy, *fz;     /* force at n */
+    double *fix, *fiy, *fiz;  /* internal + contact part of it (for reactions) */
+    double *rx, *ry, *rz;     /* reactions at prescribed DOFs */
+    double *mass, *massPhys;
+    unsigned char *active;    /* has mass or belongs to the hub */
+    unsigned char *fixMask;   /* prescribed DOFs (bits 0..5) */
+    unsigned char *hubNode;
+    unsigned char *hasRot;    /* shell and beam nodes carry rotations */
+    double *qw, *qx, *qy, *qz;    /* nodal rotation (quaternion) */
+    double *wx, *wy, *wz;         /* angular velocity at n+1/2 (spatial) */
+    double *mx, *my, *mz;         /* moments at n */
+    double *mix, *miy, *miz;      /* internal part */
+    double *jrot, *jrotPhys;      /* rotary inertia (isotropic) */
+
+    /* hexahedra */
+    int nhex;
+    int *hexElem;     /* index in mesh elements */
+    int *hexNode;     /* 8 per */
+    int *hexMat;
+    double *hexK, *hexXr, *hexDn, *hexAxes, *hexR;
+    double *hexMass, *hexLam, *hexScale, *hexEnergy, *hexLen;
+
+    /* shells */
+    int nshell;
+    int *shElem, *shNode, *shMat;
+    double *shK, *shXl, *shE0, *shThick, *shArea;
+    double *shMass, *shLam, *shScale, *shEnergy, *shLen;
+
+    /* beams */
+    int nbeam;
+    int *bmElem, *bmNode, *bmMat;
+    double *bmK, *bmE0, *bmL0, *bmArea;
+    double *bmMass, *bmLam, *bmScale, *bmEnergy;
+
+    wsHub hub;
+    wsContact contact;
+    int nbc, nload;
+    wsBoundary *bc;
+    wsLoad *load;
+    wsControlDef control;
+    wsOutputDef output;
+
+    /* time stepping */
+    double dtStable, dt, addedMass, physMass;
+    long steps, nStepsPlanned;
+    double t;
+    /* energies */
+    double ke, ie, ce, fricE, dampE, work, e0, energyRef, energyError;
+    /* objectives over the drive phase */
+    double maxLat, maxTors, sumArea2, sumTorque, sumFx, sumFy;
+    long nDrive, nDriveHalf;
+    double lateral, torsional;
+    double hubPosN[3];         /* hub centre at t^n (before the position update) */
+    wsProfile prof;
+    char failReason[512];
+};
+
+/* Build everything from the deck (model.c). */
+wsStatus wsModel_Build(wsModel *m, wsError *err);
+
+#endif

@@ -1,0 +1,24 @@
+/* 4-node shell: corotational flat quad, membrane (incompatible modes) +
+ * MITC4 plate + drilling stiffness; 6 DOFs per node. */
+#ifndef WS_SHELL4_H
+#define WS_SHELL4_H
+
+typedef struct wsShell4Props {
+    double area, mass, lambda, length;
+} wsShell4Props;
+
+/* Reference set-up. X: 4 nodes (x y z). Out: K (24x24, local DOFs u1 u2 u3
+ * th1 th2 th3 per node), Xl (reference local coordinates relative to the
+ * centroid, 3 per node), E0 (reference frame, rows e1 e2 e3). Returns 0 or 1
+ * (degenerate). */
+int wsShell4_Setup(const double X[12], double E, double nu, double t, double rho, double K[576],
+                   double Xl[12], double E0[9], wsShell4Props *p);
+/* Rotary inertia per unit nodal mass (m^2). */
+double wsShell4_RotaryFactor(double area, double t);
+/* Internal force and moment (what the element exerts on its nodes).
+ * x: current coordinates; Rn: nodal rotations (4 x 9). Out f (12), mo (12). */
+int wsShell4_Force(const double x[12], const double Rn[36], const double Xl[12],
+                   const double E0[9], const double K[576], double f[12], double mo[12],
+                   double *energy);
+
+#endif
