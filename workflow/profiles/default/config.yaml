@@ -4,3 +4,18 @@
 # instead of being merged into it key by key: a named campaign is exactly what its file says,
 # with the schema's defaults (the thesis values) for every key it leaves out.
 replace-workflow-config: true
+# Restart after a kill or a power loss with the very same command:
+# - a job that was running when Snakemake died is run again (its outputs are written
+#   through temporary names, and evaluations are cached by content, so nothing finished
+#   is lost or simulated twice);
+# - no lock directory: a killed Snakemake leaves its lock behind, which would refuse the
+#   restart. Do not start two Snakemake processes on the same results folder.
+rerun-incomplete: true
+nolock: true
+# What makes a finished job run again: its outputs missing or older than an input (mtime),
+# a changed params value or a changed set of inputs. Not the rule's code: editing a rule or
+# the package does not rerun a finished campaign (see workflow/rules/component.smk).
+rerun-triggers: [mtime, params, input]
+# Infrastructure failures (a job killed by the machine, a full disk) get one more try;
+# a solver failure is a result, not a job failure.
+retries: 1

@@ -1,0 +1,90 @@
+"""The campaign's archive (every evaluation) and its Pareto set.
+
+``archive.parquet``: one row per evaluated design, in evaluation order (generation, then
+index): ids (``evaluation``, ``generation``, ``index``, ``design_id``), the normalised
+design ``x_NN`` and the design in physical units, the objectives, the constraint values
+``g_compliance`` and ``g_run``, ``status``, ``reason``, ``wall_time_s``, ``solver_version``,
+``libraries`` and the deck hash of each scenario (``deck_hash_<scenario>``, the evaluation
+key). Built only from verified generations; the figures that depend on timing
+(``wall_time_s``) are the ones measured when each evaluation actually ran.
+
+``pareto.parquet``: the archive rows that are feasible (``status == ok``) and not dominated
+by any other feasible row in the minimised objectives ``F_k``, each design once.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .atomic_io import write_parquet_atomic
+from .component_config import component_settings, fingerprint, n_generations
+from .generation import generation_dir, verified_generations
+
+__all__ = ["build_archive", "pareto_set", "write_archive"]
+
+
+def build_archive(component_dir, settings: dict) -> pd.DataFrame:
+    """Concatenate the objectives of every generation of the campaign.
+
+    Raises
+    ------
+    ValueError
+        If a generation is missing or not verified.
+    """
+    total = n_generations(settings)
+    done = verified_generations(component_dir, fingerprint(settings), limit=total)
+    if done < total:
+        raise ValueError(f"{generation_dir(component_dir, done)} is not complete and verified ({done}/{total} generations)")
+    frames = [pd.read_parquet(generation_dir(component_dir, g) / "objectives.parquet") for g in range(total)]
+    archive = pd.concat(frames, ignore_index=True)
+    archive.insert(0, "evaluation", np.arange(len(archive), dtype=np.int64))
+    return archive
+
+
+def pareto_set(archive: pd.DataFrame) -> pd.DataFrame:
+    """Feasible, non-dominated rows of the archive (first occurrence of each design)."""
+    from pymoo.util.nds.non_dominated_sorting import NonDominatedSorting
+
+    feasible = archive[archive["status"] == "ok"].drop_duplicates("design_id")
+    if feasible.empty:
+        return feasible.copy()
+    f_columns = sorted(c for c in archive.columns if c.startswith("F_"))
+    f = feasible[f_columns].to_numpy(dtype=float)
+    front = NonDominatedSorting().do(f, only_non_dominated_front=True)
+    return feasible.iloc[np.sort(front)].reset_index(drop=True)
+
+
+def write_archive(component_dir, settings: dict, archive_path, pareto_path) -> tuple[int, int]:
+    """Write ``archive.parquet`` and ``pareto.parquet``; return their row counts."""
+    archive = build_archive(component_dir, settings)
+    pareto = pareto_set(archive)
+    write_parquet_atomic(archive_path, archive)
+    write_parquet_atomic(pareto_path, pareto)
+    return len(archive), len(pareto)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m lunarwheel.archive", description="write archive and Pareto set")
+    parser.add_argument("--campaign", required=True, help="campaign.json")
+    parser.add_argument("--archive", required=True)
+    parser.add_argument("--pareto", required=True)
+    args = parser.parse_args(argv)
+    try:
+        with open(args.campaign, encoding="utf-8") as stream:
+            settings = component_settings(json.load(stream)["settings"])
+        n_archive, n_pareto = write_archive(Path(args.campaign).parent, settings, args.archive, args.pareto)
+    except (OSError, ValueError) as exc:
+        print(f"lunarwheel.archive: {exc}", file=sys.stderr)
+        return 2
+    print(f"archive: {n_archive} evaluations, {n_pareto} non-dominated designs")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,148 @@
+"""The component section of a campaign config: defaults, validation and its fingerprint.
+
+``config["component"]`` is validated by ``lunarwheel.config`` for the whole campaign; the
+functions here fill and check that section alone (so the component stage also runs from
+its own CLIs and tests) and derive what the rules need: the number of generations, the
+scenario names, and the *fingerprint* that binds a results folder to the settings that
+define its optimisation.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import math
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+__all__ = [
+    "SCHEMA_PATH",
+    "ComponentConfigError",
+    "component_settings",
+    "n_generations",
+    "scenario_names",
+    "objective_names",
+    "fingerprint",
+    "NON_DEFINING_KEYS",
+    "write_campaign_file",
+]
+
+SCHEMA_PATH = Path(__file__).resolve().parent.parent / "schemas" / "component.schema.yaml"
+
+# Keys that do not change any evaluation or any generation of the optimiser: the budget
+# (a larger budget extends a campaign, a smaller one stops it earlier, both with the same
+# first generations), the per-run timeout, the trade-off weights and the progress
+# reference point, all applied after the loop.
+NON_DEFINING_KEYS = (
+    ("algorithm", "evaluations"),
+    ("simulation", "timeout"),
+    ("tradeoffs",),
+    ("hypervolume_reference",),
+)
+
+
+class ComponentConfigError(ValueError):
+    """An invalid ``component`` section; the message names the key."""
+
+
+def _validator():
+    with open(SCHEMA_PATH, encoding="utf-8") as stream:
+        schema = yaml.safe_load(stream)
+    base = jsonschema.Draft202012Validator
+    validate_properties = base.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, subschema):
+        if isinstance(instance, dict):
+            for name, prop in properties.items():
+                if "default" in prop and name not in instance:
+                    instance[name] = copy.deepcopy(prop["default"])
+        yield from validate_properties(validator, properties, instance, subschema)
+
+    return jsonschema.validators.extend(base, {"properties": set_defaults})(schema)
+
+
+def component_settings(section: dict | None) -> dict:
+    """Return a validated copy of the component section with every default filled.
+
+    Raises
+    ------
+    ComponentConfigError
+        Naming the key path, e.g. ``component.mesh.radial: 0 is less than the minimum of 1``.
+    """
+    settings = copy.deepcopy(section) if section else {}
+    validator = _validator()
+    for _ in range(2):  # the first pass fills defaults, the second checks them
+        errors = list(validator.iter_errors(settings))
+        if errors:
+            error = jsonschema.exceptions.best_match(errors)
+            where = ".".join(["component", *map(str, error.absolute_path)])
+            raise ComponentConfigError(f"config key '{where}': {error.message}")
+    geometry = settings["geometry"]
+    if geometry["D_h"] >= geometry["D_w"]:
+        raise ComponentConfigError(
+            f"config key 'component.geometry.D_h': {geometry['D_h']} m must be below "
+            f"D_w = {geometry['D_w']} m"
+        )
+    if settings["mesh"]["radial"] % settings["layers"]:
+        raise ComponentConfigError(
+            f"config key 'component.mesh.radial': {settings['mesh']['radial']} is not a "
+            f"multiple of component.layers = {settings['layers']}"
+        )
+    for name, bounds in settings["design_space"].items():
+        if not bounds[0] < bounds[1]:
+            raise ComponentConfigError(
+                f"config key 'component.design_space.{name}': lower bound {bounds[0]} is "
+                f"not below upper bound {bounds[1]}"
+            )
+    for name in ("TO-1", "TO-2", "TO-3"):
+        total = sum(settings["tradeoffs"][name])
+        if abs(total - 1.0) > 1e-9:
+            raise ComponentConfigError(
+                f"config key 'component.tradeoffs.{name}': weights sum to {total}, not 1 (eq 6.4)"
+            )
+    return settings
+
+
+def n_generations(settings: dict) -> int:
+    """Generations of the campaign: the evaluation budget in whole populations."""
+    algorithm = settings["algorithm"]
+    return max(1, math.ceil(algorithm["evaluations"] / algorithm["population"]))
+
+
+def scenario_names(settings: dict) -> list[str]:
+    """Runs per design: both drive scenarios (wheelsim) or the one analytic evaluation."""
+    return ["analytic"] if settings["evaluator"] == "zdt1" else ["maneuver", "obstacle"]
+
+
+def objective_names(settings: dict) -> list[str]:
+    """Names of the minimised objectives, in the driver's order (eq 6.1)."""
+    if settings["evaluator"] == "zdt1":
+        return ["f1", "f2"]
+    return ["max_lateral_deflection", "inverse_rms_contact_area", "max_torsional_deflection"]
+
+
+def fingerprint(settings: dict) -> str:
+    """SHA-256 of the settings that define the optimisation (canonical JSON).
+
+    Every generation records it; a results folder whose generations carry another
+    fingerprint belongs to another campaign and is never silently continued.
+    """
+    defining = copy.deepcopy(settings)
+    for path in NON_DEFINING_KEYS:
+        node = defining
+        for key in path[:-1]:
+            node = node.get(key, {})
+        node.pop(path[-1], None)
+    text = json.dumps(defining, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def write_campaign_file(settings: dict, path) -> None:
+    """Write ``campaign.json``: the filled settings and their fingerprint (atomically)."""
+    from .atomic_io import write_json_atomic
+
+    settings = component_settings(settings)
+    write_json_atomic(path, {"settings": settings, "fingerprint": fingerprint(settings)})

@@ -1,0 +1,147 @@
+"""wheelsim decks of the component campaign: design x scenario x settings -> deck text.
+
+One deck per evaluation (solver/DECK.md). The deck includes the campaign's mesh by a path
+relative to the evaluation folder (``results/<campaign>/component/evals/<key>/``) and
+quotes the mesh's SHA-256 in a comment, so the deck text - and its hash, the evaluation's
+identity - covers everything the run depends on.
+
+Physics choices (all config values, defaults in ``component.schema.yaml``):
+
+- material: the design's orthotropic constants per layer; density = rho_rel x base
+  density. Material axes ``cylindrical`` (default) map the design's x, y, z at the contact
+  patch onto the solver's radial, circumferential, axial axes as z -> 1 (radial),
+  x -> 2 (circumferential), y -> 3 (axial): at the bottom of the wheel radial is vertical
+  (z), circumferential is forward (x). The pairs (z, x), (x, y), (y, z) become (1, 2),
+  (2, 3), (3, 1), so E1 = E_zz, E2 = E_xx, E3 = E_yy, G12 = G_zx, G23 = G_xy,
+  G31 = G_yz, nu12 = nu_zx, nu23 = nu_xy, nu31 = nu_yz. ``cartesian`` maps x, y, z to 1,
+  2, 3 in the reference configuration.
+- time compression c: the drive's spin rate and velocities are multiplied by c and the
+  drive time divided by c (same distance, same slip ratio); the settle time is as given.
+- the step (obstacle scenario) has its front face ``obstacle_clearance`` ahead of the
+  point where the undeformed tread crosses the step's height.
+"""
+
+from __future__ import annotations
+
+import math
+
+from .design_space import layer_materials
+
+__all__ = ["solver_material_constants", "scenario_motion", "obstacle_position", "deck_text"]
+
+
+def _num(value) -> str:
+    """Shortest text that reads back as the same float64."""
+    return repr(float(value))
+
+
+def solver_material_constants(material: dict, base_density: float, axes: str) -> list[float]:
+    """``E1, E2, E3, G12, G23, G31, nu12, nu23, nu31, density`` of one layer (Pa, -, kg/m^3)."""
+    density = material["rho_rel"] * base_density
+    if axes == "cartesian":
+        order = ("E_xx", "E_yy", "E_zz", "G_xy", "G_yz", "G_zx", "nu_xy", "nu_yz", "nu_zx")
+    else:  # cylindrical: 1 radial = z, 2 circumferential = x, 3 axial = y at the patch
+        order = ("E_zz", "E_xx", "E_yy", "G_zx", "G_xy", "G_yz", "nu_zx", "nu_xy", "nu_yz")
+    return [material[name] for name in order] + [density]
+
+
+def scenario_motion(scenario: dict, simulation: dict) -> dict:
+    """Compressed drive of one scenario: ``omega`` (rad/s), ``vx``, ``vy`` (m/s),
+    ``drive_time`` and ``ramp`` (s)."""
+    c = simulation["time_compression"]
+    speed = math.hypot(scenario["vx"], scenario["vy"])
+    if speed <= 0.0:
+        raise ValueError("a drive scenario needs a non-zero hub velocity (vx or vy)")
+    drive_time = scenario["drive_distance"] / speed / c
+    return {
+        "omega": scenario["omega"] * c,
+        "vx": scenario["vx"] * c,
+        "vy": scenario["vy"] * c,
+        "drive_time": drive_time,
+        "ramp": simulation["drive_ramp_fraction"] * drive_time,
+    }
+
+
+def obstacle_position(geometry: dict, height: float, clearance: float) -> float:
+    """x of the step's front face (m): where the undeformed tread is at z = height, plus
+    the clearance. The hub centre is at x = 0, z = D_w/2 + gap."""
+    radius = geometry["D_w"] / 2.0
+    drop = radius + geometry["ground_gap"] - height  # hub centre height above the step top
+    reach = math.sqrt(max(radius**2 - drop**2, 0.0))
+    return reach + clearance
+
+
+def deck_text(
+    settings: dict,
+    physical: dict,
+    scenario_name: str,
+    mesh_include: str,
+    mesh_info: dict,
+    strain_interval: float | None = None,
+) -> str:
+    """The deck of one evaluation (solver/DECK.md syntax).
+
+    Parameters
+    ----------
+    settings : dict
+        Validated component settings.
+    physical : dict
+        The design in physical units (:func:`lunarwheel.design_space.to_physical`).
+    scenario_name : str
+        ``maneuver`` or ``obstacle`` (Table 6-1).
+    mesh_include : str
+        Path of ``mesh.inp`` relative to the deck's folder.
+    mesh_info : dict
+        ``mesh.json`` of that mesh (geometry and SHA-256).
+    strain_interval : float, optional
+        Write ``strains.bin`` with frames this far apart (s); None = no strains.
+    """
+    scenario = settings["scenarios"][scenario_name]
+    simulation = settings["simulation"]
+    geometry = mesh_info["geometry"]
+    motion = scenario_motion(scenario, simulation)
+    total = simulation["settle_time"] + motion["drive_time"]
+    lines = [
+        f"** lunarwheel component evaluation, scenario {scenario_name}",
+        f"** mesh sha256 {mesh_info['sha256']}",
+        f"*INCLUDE, INPUT={mesh_include}",
+    ]
+    axes = settings["material_axes"]
+    for layer, material in enumerate(layer_materials(physical, settings["layers"]), start=1):
+        constants = solver_material_constants(material, settings["base_density"], axes)
+        lines += [
+            f"*MATERIAL, NAME=CORE_L{layer}, TYPE=ORTHOTROPIC",
+            ", ".join(_num(v) for v in constants),
+            f"*SOLID SECTION, ELSET=CORE_L{layer}, MATERIAL=CORE_L{layer}, AXES={axes.upper()}",
+        ]
+    band = settings["tread_band"]
+    if band["enabled"]:
+        lines += [
+            "*MATERIAL, NAME=BAND, TYPE=ISOTROPIC",
+            f"{_num(band['E'])}, {_num(band['nu'])}, {_num(band['density'])}",
+            f"*SHELL SECTION, ELSET=BAND, MATERIAL=BAND, THICKNESS={_num(band['thickness'])}",
+        ]
+    lines.append(
+        f"*HUB, NSET=HUB, MASS={_num(simulation['hub_mass'])}, LOAD={_num(scenario['load'])}, "
+        f"OMEGA={_num(motion['omega'])}, VX={_num(motion['vx'])}, VY={_num(motion['vy'])}, "
+        f"RAMP={_num(motion['ramp'])}"
+    )
+    lines.append(f"*GROUND, Z=0.0, MU={_num(scenario['mu'])}")
+    if scenario["obstacle_height"] > 0.0:
+        x0 = obstacle_position(geometry, scenario["obstacle_height"], scenario["obstacle_clearance"])
+        lines.append(f"*OBSTACLE, X={_num(x0)}, HEIGHT={_num(scenario['obstacle_height'])}")
+    lines.append("*CONTACT, NSET=TREAD")
+    control = (
+        f"*CONTROL, SETTLE_TIME={_num(simulation['settle_time'])}, DRIVE_TIME={_num(motion['drive_time'])}, "
+        f"DAMPING={_num(simulation['settle_damping'])}, DRIVE_DAMPING={_num(simulation['drive_damping'])}, "
+        f"GRAVITY={_num(simulation['gravity'])}, ENERGY_TOL={_num(simulation['energy_tol'])}, "
+        f"MAX_STEPS={int(simulation['max_steps'])}"
+    )
+    if simulation["dt"] > 0.0:
+        control += f", DT={_num(simulation['dt'])}"
+    lines.append(control)
+    output = f"*OUTPUT, HISTORY_DT={_num(total / simulation['history_points'])}"
+    if strain_interval is not None:
+        output += f", STRAINS=YES, STRAIN_DT={_num(strain_interval)}"
+    lines.append(output)
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,188 @@
+"""NSGA-II driver of the component campaign through pymoo's ask/tell interface.
+
+Thesis section 6.1.2, Table 6-2: population 10, SBX crossover (probability 0.8, eta 20),
+polynomial mutation (eta 20, probability 0.2 per variable, every offspring visited),
+binary tournament on constraint violation, rank and crowding. One generation is three steps
+that run as separate processes (Snakemake jobs):
+
+1. ``ask``: load the previous generation's algorithm state (or set it up with the seed),
+   ask for the offspring, write ``population.parquet`` and the asked state ``asked.pkl``;
+2. the evaluations, outside the driver;
+3. ``tell``: load ``asked.pkl``, give it the objectives and constraints of
+   ``objectives.parquet``, write ``algorithm.pkl``.
+
+pymoo keeps its random generator in the algorithm object (``algorithm.random_state``), so
+the pickled state carries everything: a campaign resumed from ``algorithm.pkl`` asks
+exactly what the uninterrupted run would have asked, and the final population equals
+pymoo's in-process ``minimize`` with the same seed (bit-exact on one platform).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pickle
+import sys
+import time
+
+import numpy as np
+import pandas as pd
+from pymoo.algorithms.moo.nsga2 import NSGA2
+from pymoo.core.problem import Problem
+from pymoo.operators.crossover.sbx import SBX
+from pymoo.operators.mutation.pm import PM
+from pymoo.operators.sampling.rnd import FloatRandomSampling
+from pymoo.problems.static import StaticProblem
+
+from .atomic_io import write_parquet_atomic, write_pickle_atomic
+from .component_config import component_settings, objective_names
+from .design_space import design_hash, variable_names
+
+__all__ = [
+    "CampaignProblem",
+    "make_problem",
+    "make_algorithm",
+    "start_algorithm",
+    "ask_population",
+    "tell_objectives",
+    "design_columns",
+]
+
+# The termination lives in the rules (a fixed number of generations), not in pymoo: a
+# budget raised later extends the same campaign. pymoo's termination only decides when
+# ``tell`` calls its (side-effect free) finalisation, so this never changes a result.
+_NEVER = ("n_gen", 10**9)
+
+
+class CampaignProblem(Problem):
+    """The campaign's problem as pymoo sees it: normalised variables in [0, 1].
+
+    Objectives and constraints are computed outside pymoo (the evaluation jobs) and handed
+    back through :class:`pymoo.problems.static.StaticProblem`, so ``_evaluate`` is never
+    called.
+    """
+
+    def __init__(self, n_var: int, n_obj: int, n_ieq_constr: int):
+        super().__init__(n_var=n_var, n_obj=n_obj, n_ieq_constr=n_ieq_constr, xl=0.0, xu=1.0)
+
+    def _evaluate(self, x, out, *args, **kwargs):
+        raise RuntimeError("the campaign problem is evaluated by the evaluation jobs, not by pymoo")
+
+
+def design_columns(settings: dict) -> list[str]:
+    """Names of the normalised design columns in ``population.parquet`` (x_00, x_01, ...)."""
+    return [f"x_{i:02d}" for i in range(len(variable_names(settings["layers"])))]
+
+
+def n_constraints(settings: dict) -> int:
+    """Inequality constraints: compliance positive definite (eq 6.1) and run succeeded."""
+    return 0 if settings["evaluator"] == "zdt1" else 2
+
+
+def make_problem(settings: dict) -> CampaignProblem:
+    """The pymoo problem of the campaign (dimensions only)."""
+    return CampaignProblem(
+        len(design_columns(settings)), len(objective_names(settings)), n_constraints(settings)
+    )
+
+
+def make_algorithm(settings: dict) -> NSGA2:
+    """NSGA-II with the Table 6-2 settings (not yet set up)."""
+    algorithm = settings["algorithm"]
+    return NSGA2(
+        pop_size=algorithm["population"],
+        sampling=FloatRandomSampling(),
+        crossover=SBX(prob=algorithm["crossover_probability"], eta=algorithm["crossover_eta"]),
+        mutation=PM(prob=1.0, prob_var=algorithm["mutation_probability"], eta=algorithm["mutation_eta"]),
+        eliminate_duplicates=True,
+    )
+
+
+def start_algorithm(settings: dict) -> NSGA2:
+    """A fresh algorithm set up on the campaign problem with the campaign seed."""
+    algorithm = make_algorithm(settings)
+    algorithm.setup(make_problem(settings), termination=_NEVER, seed=settings["algorithm"]["seed"])
+    return algorithm
+
+
+def ask_population(settings: dict, generation: int, previous_algorithm_path=None):
+    """Ask one generation's designs.
+
+    Returns
+    -------
+    frame : pandas.DataFrame
+        ``generation``, ``index``, ``design_id`` and the normalised ``x_NN`` columns (-).
+    asked : dict
+        ``{"algorithm": ..., "infills": ...}``, to be pickled for :func:`tell_objectives`.
+    """
+    if generation == 0:
+        algorithm = start_algorithm(settings)
+    else:
+        with open(previous_algorithm_path, "rb") as stream:
+            algorithm = pickle.load(stream)
+    infills = algorithm.ask()
+    x = np.asarray(infills.get("X"), dtype=float)
+    frame = pd.DataFrame(x, columns=design_columns(settings))
+    frame.insert(0, "design_id", [design_hash(row) for row in x])
+    frame.insert(0, "index", np.arange(len(x), dtype=np.int64))
+    frame.insert(0, "generation", np.full(len(x), generation, dtype=np.int64))
+    return frame, {"algorithm": algorithm, "infills": infills, "asked_at": time.time()}
+
+
+def tell_objectives(asked: dict, objectives: pd.DataFrame, settings: dict):
+    """Tell the asked algorithm the generation's objectives; return the algorithm.
+
+    ``objectives`` has one row per asked design in order with the columns ``F_0..`` and
+    ``G_0..`` (what pymoo minimises / requires <= 0).
+
+    Raises
+    ------
+    ValueError
+        If the rows do not match the asked designs.
+    """
+    algorithm, infills = asked["algorithm"], asked["infills"]
+    x = np.asarray(infills.get("X"), dtype=float)
+    columns = design_columns(settings)
+    if len(objectives) != len(x) or not np.array_equal(objectives[columns].to_numpy(), x):
+        raise ValueError("objectives.parquet does not hold the asked designs in order")
+    f = objectives[[f"F_{k}" for k in range(algorithm.problem.n_obj)]].to_numpy(dtype=float)
+    out = {"F": f}
+    if algorithm.problem.n_ieq_constr:
+        out["G"] = objectives[[f"G_{k}" for k in range(algorithm.problem.n_ieq_constr)]].to_numpy(dtype=float)
+    static = StaticProblem(algorithm.problem, **out)
+    algorithm.evaluator.eval(static, infills, algorithm=algorithm)
+    algorithm.tell(infills=infills)
+    return algorithm
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m lunarwheel.driver", description="NSGA-II ask/tell steps")
+    sub = parser.add_subparsers(dest="command", required=True)
+    ask = sub.add_parser("ask", help="ask one generation's designs")
+    ask.add_argument("--campaign", required=True, help="campaign.json")
+    ask.add_argument("--generation", type=int, required=True)
+    ask.add_argument("--previous", help="previous generation's algorithm.pkl (generation > 0)")
+    ask.add_argument("--population", required=True, help="output population.parquet")
+    ask.add_argument("--asked", required=True, help="output asked.pkl")
+    args = parser.parse_args(argv)
+    try:
+        with open(args.campaign, encoding="utf-8") as stream:
+            settings = component_settings(json.load(stream)["settings"])
+        if args.generation > 0 and not args.previous:
+            raise ValueError(f"generation {args.generation} needs --previous algorithm.pkl")
+        frame, asked = ask_population(settings, args.generation, args.previous)
+    except (OSError, ValueError) as exc:
+        print(f"lunarwheel.driver: {exc}", file=sys.stderr)
+        return 2
+    write_pickle_atomic(args.asked, asked)
+    write_parquet_atomic(args.population, frame)
+    print(f"generation {args.generation}: asked {len(frame)} designs")
+    return 0
+
+
+if __name__ == "__main__":
+    # Run the package's module, not this __main__ copy: the pickled algorithm must refer to
+    # lunarwheel.driver.CampaignProblem, importable by the tell step.
+    from lunarwheel.driver import main as package_main
+
+    sys.exit(package_main())
