@@ -171,16 +171,21 @@ static double faceForce(double k, double mu, const double n[3], double pen, cons
     for (int j = 0; j < 3; ++j) st[j] = s[j] - sn * n[j] + dt * (v[j] - vn * n[j]);
     double ft[3] = {-k * st[0], -k * st[1], -k * st[2]};
     double ftn = wsNorm3(ft), lim = mu * fn;
+    double eOld = 0.5 * k * (wsDot3(s, s) - sn * sn);
     if (ftn > lim) {
-        /* slip: return to the Coulomb cone, the excess stretch is dissipated */
+        /* slip: return to the Coulomb cone */
         double r = ftn > 0.0 ? lim / ftn : 0.0;
-        double sNew = wsNorm3(st) * r;
-        *dissipated += lim * (wsNorm3(st) - sNew);
         for (int j = 0; j < 3; ++j) {
             ft[j] *= r;
             st[j] *= r;
         }
     }
+    /* dissipation = work put into the tangential spring by the node's
+     * tangential motion minus the change of its stored energy */
+    double work = 0.0;
+    for (int j = 0; j < 3; ++j) work -= ft[j] * dt * (v[j] - vn * n[j]);
+    double eNew = 0.5 * k * wsDot3(st, st);
+    *dissipated += work - (eNew - eOld);
     for (int j = 0; j < 3; ++j) {
         s[j] = st[j];
         f[j] = fn * n[j] + ft[j];
@@ -200,7 +205,7 @@ void wsContact_Apply(wsModel *m, double dt)
 {
     wsContact *c = &m->contact;
     if (!c->present) return;
-    double elastic = 0.0, area = 0.0, diss = 0.0;
+    double elastic = 0.0, area = 0.0, diss = 0.0, ftot[3] = {0, 0, 0};
     double Z = c->groundZ;
     for (int q = 0; q < c->n; ++q) {
         int i = c->node[q];
@@ -211,6 +216,7 @@ void wsContact_Apply(wsModel *m, double dt)
         if (pen > 0.0) {
             const double n[3] = {0, 0, 1};
             fnTot += faceForce(k, c->mu, n, pen, v, c->sg + 3 * q, dt, f, &elastic, &diss);
+            for (int j = 0; j < 3; ++j) ftot[j] += f[j];
             m->fix[i] += f[0];
             m->fiy[i] += f[1];
             m->fiz[i] += f[2];
@@ -227,6 +233,7 @@ void wsContact_Apply(wsModel *m, double dt)
                 const double *n = top <= front ? nTop : nFront;
                 double p2 = top <= front ? top : front;
                 fnTot += faceForce(k, c->obsMu, n, p2, v, c->so + 3 * q, dt, f, &elastic, &diss);
+                for (int j = 0; j < 3; ++j) ftot[j] += f[j];
                 m->fix[i] += f[0];
                 m->fiy[i] += f[1];
                 m->fiz[i] += f[2];
@@ -239,4 +246,5 @@ void wsContact_Apply(wsModel *m, double dt)
     c->elasticEnergy = elastic;
     c->frictionDissipated += diss;
     c->areaInContact = area;
+    for (int j = 0; j < 3; ++j) c->force[j] = ftot[j];
 }

@@ -112,6 +112,7 @@ void wsHub_Deflections(const wsModel *m, double *lateral, double *torsional)
     }
     if (sw > 0.0) *lateral = sy / sw;
     /* tread: mean rotation about the spin axis relative to the hub's */
+    if (!m->hub.present) return;
     double st = 0.0;
     for (int q = 0; q < c->n; ++q) {
         int i = c->node[q];

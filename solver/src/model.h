@@ -55,6 +55,7 @@ typedef struct wsContact {
     double obsX, obsH, obsMu;
     /* results of the last step */
     double areaInContact, elasticEnergy, frictionDissipated;
+    double force[3];  /* total force of ground and step on the body (N) */
 } wsContact;
 
 typedef struct wsProfile {
