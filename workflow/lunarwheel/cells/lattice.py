@@ -16,6 +16,8 @@ Topologies (axes: x forward, y along the axle, z up; thesis Figure 5.18 / 6.6):
 * ``cuboctahedron``: nodes at the edge mid-points, struts joining mid-points of adjacent
   edges on each face (B.5); the strut length is ``L / sqrt(2)`` for a cell of edge ``L``.
 * ``octet``: face-centred nodes, each joined to its twelve nearest neighbours.
+* ``diamond``: the diamond-cubic network, four struts per node (bending-dominated in every
+  mode; stretched along the axes it stays orthotropic, its three two-fold axes survive).
 * ``hexagonal``: planar honeycomb in the x-z plane (the wheel plane), walls of depth ``b``
   along y, Gibson-Ashby geometry with free cell angle (negative = re-entrant, auxetic).
 """
@@ -30,7 +32,7 @@ import numpy as np
 from lunarwheel.cells.sections import SHAPES, section_properties
 
 __all__ = [
-    "GROUPS", "Lattice", "cubic", "bcc", "fcc", "cuboctahedron", "octet", "hexagonal",
+    "GROUPS", "Lattice", "cubic", "bcc", "fcc", "cuboctahedron", "octet", "diamond", "hexagonal",
     "strut_group",
 ]
 
@@ -253,6 +255,17 @@ def octet(box, thickness, shape="square"):
     nodes = [[0, 0, 0], [0.5, 0.5, 0], [0, 0.5, 0.5], [0.5, 0, 0.5]]
     pairs = [(i, j, _SQ2) for i in range(4) for j in range(i + 1, 4)]
     return _build("octet", box, nodes, pairs, thickness, shape)
+
+
+def diamond(box, thickness, shape="square"):
+    """Diamond-cubic cell: eight nodes, sixteen struts along the four body directions.
+
+    ``thickness`` is a scalar (the four strut families must be equal for orthotropy).
+    """
+    base = [[0, 0, 0], [0, 0.5, 0.5], [0.5, 0, 0.5], [0.5, 0.5, 0]]
+    nodes = base + [[x + 0.25, y + 0.25, z + 0.25] for x, y, z in base]
+    pairs = [(i, j, np.sqrt(3.0) / 4.0) for i in range(4) for j in range(4, 8)]
+    return _build("diamond", box, nodes, pairs, thickness, shape)
 
 
 def cuboctahedron(box, thickness, shape="square"):
