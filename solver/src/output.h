@@ -8,7 +8,7 @@
 
 typedef struct wsOutputFiles {
     char dir[2048];
-    FILE *history, *strains, *watch;
+    FILE *history, *extra, *strains, *watch;
     int nframes;
     double *frameTimes;
     double *eps;     /* strain scratch (6 per hex) */
