@@ -17,7 +17,7 @@ from lunarwheel.cells.campaign import cell_size_max, load_targets, run_cells, wr
 from lunarwheel.cells.plots import plot_cell_errors
 from lunarwheel.config import ConfigError, load_config
 
-__all__ = ["main", "optimise_cells", "plot_cells"]
+__all__ = ["main", "optimise_cells", "plot_cells", "run_logged"]
 
 
 def optimise_cells(cells_config, output, tradeoffs=None, system_targets=None, root=".", jobs=1):
@@ -27,6 +27,28 @@ def optimise_cells(cells_config, output, tradeoffs=None, system_targets=None, ro
     table = run_cells(cells_config, targets, L_max, root=root, jobs=jobs)
     write_parquet(table, output)
     return table
+
+
+def run_logged(log_path, function, *args, **kwargs):
+    """Call ``function`` with the package's log records written to ``log_path``.
+
+    Used by the Snakemake ``run:`` blocks, whose jobs have no stderr redirection.
+    """
+    handler = logging.FileHandler(log_path, mode="w", encoding="utf-8")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
+    root = logging.getLogger("lunarwheel")
+    root.addHandler(handler)
+    previous = root.level
+    root.setLevel(logging.INFO)
+    try:
+        return function(*args, **kwargs)
+    except Exception as exc:
+        logging.getLogger(__name__).error("%s", exc)
+        raise
+    finally:
+        root.removeHandler(handler)
+        root.setLevel(previous)
+        handler.close()
 
 
 def plot_cells(table_path, figure):
