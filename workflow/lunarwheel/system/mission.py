@@ -67,7 +67,8 @@ def _efficiency(design, wheel, F_wheel, v, params, reading, R_L=0.0):
     """
     s = params["rover"]["s"]
     D, delta = design["D_w"], wheel["delta"]
-    omega = v / ((1.0 - s) * (D / 2.0 - delta))
+    # The deflection is capped at D_w/2 (terramechanics.wheel_on_soil); keep omega finite.
+    omega = v / ((1.0 - s) * max(D / 2.0 - delta, 1e-6 * D))
     T_w = terramechanics.drive_torque(F_wheel, D)
     E_T = terramechanics.torsional_energy_loss(F_wheel, D, delta, design["K_T"])
     E_L = steering.lateral_energy_loss(R_L, design["K_L"])

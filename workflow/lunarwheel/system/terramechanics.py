@@ -243,7 +243,9 @@ def wheel_on_soil(D_w, b_w, K_V, W_w, soil, s, thrust="integrated"):
         "printed": thrust_janosi_printed,
     }[thrust]
     delta = vertical_deflection(W_w, K_V)
-    delta = np.minimum(delta, D_w)  # a deflection beyond the diameter is flagged by g_1
+    # Beyond half the diameter eq 4.7 would shorten the patch again; such designs violate
+    # the hub limit anyway, so the deflection is capped there to keep the models finite.
+    delta = np.minimum(delta, D_w / 2.0)
     L = contact_length(D_w, delta)
     A = contact_area_rectangle(L, b_w)
     z0 = sinkage(W_w, A, L, soil["k_c"], soil["k_phi"], soil["n"])
