@@ -12,7 +12,7 @@
 #include "shell4.h"
 
 /* Element families this build implements. */
-static int wsElementSupported(wsElemType t) { return t != ws_elemBeam2; }
+static int wsElementSupported(wsElemType t) { return t == ws_elemHex8 || t == ws_elemShell4 || t == ws_elemBeam2; }
 
 typedef struct wsSection {
     int card, set, mat;
