@@ -8,10 +8,12 @@ run the binary in a temporary folder with a timeout and read ``history.csv``,
 
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 import subprocess
 import sys
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -39,9 +41,29 @@ SUMMARY_KEYS = [
 ]
 
 
+def pytest_collection_modifyitems(config, items):
+    """Skip ``slow`` cases unless asked for (``-m slow`` or LUNARWHEEL_SLOW=1): CI skips them,
+    solver/bench/bench_wheel.py covers them."""
+    markexpr = config.getoption("markexpr", default="") or ""
+    if os.environ.get("LUNARWHEEL_SLOW") == "1" or ("slow" in markexpr and "not slow" not in markexpr):
+        return
+    skip = pytest.mark.skip(reason="slow: run with -m slow or LUNARWHEEL_SLOW=1 (covered by solver/bench)")
+    here = Path(__file__).parent
+    for item in items:
+        if "slow" in item.keywords and here in Path(str(item.fspath)).parents:
+            item.add_marker(skip)
+
+
 def _make(target=None):
+    """Build the solver; a lock keeps parallel test workers (pytest -n) from racing make."""
     cmd = ["make", "-C", str(SOLVER)] + ([target] if target else [])
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    lock_path = Path(tempfile.gettempdir()) / f"lunarwheel-solver-build-{os.getuid()}.lock"
+    with open(lock_path, "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
     if proc.returncode != 0:
         pytest.fail(f"{' '.join(cmd)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
 
@@ -138,7 +160,7 @@ def box_mesh(n=(2, 2, 2), size=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), elset="S
 
 def isotropic(name, e, nu, rho):
     """``*MATERIAL`` block of an isotropic material (Pa, -, kg/m^3)."""
-    return f"*MATERIAL, NAME={name}, TYPE=ISOTROPIC\n{e!r}, {nu!r}, {rho!r}\n"
+    return f"*MATERIAL, NAME={name}, TYPE=ISOTROPIC\n{e:.17g}, {nu:.17g}, {rho:.17g}\n"
 
 
 def orthotropic(name, e1, e2, e3, g12, g23, g31, nu12, nu23, nu31, rho):
@@ -174,8 +196,15 @@ class Run:
 
     def history(self):
         frame = pd.read_csv(self.outdir / "history.csv")
-        assert list(frame.columns) == HISTORY_COLUMNS, f"history.csv header {list(frame.columns)}"
+        columns = list(frame.columns)
+        assert columns[: len(HISTORY_COLUMNS)] == HISTORY_COLUMNS, f"history.csv header {columns}"
+        assert columns[len(HISTORY_COLUMNS):] in ([], ["damping_energy"]), f"history.csv header {columns}"
         return frame
+
+    def damping_energy(self, history):
+        """The documented extra column (solver/DECK.md); fail clearly if it is missing."""
+        assert "damping_energy" in history.columns, "history.csv lacks the damping_energy column DECK.md documents"
+        return history["damping_energy"]
 
     def summary(self):
         return json.loads((self.outdir / "summary.json").read_text())

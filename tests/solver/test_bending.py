@@ -20,12 +20,12 @@ from conftest import Mesh, box_mesh, isotropic
 LENGTH = 1.0
 
 
-def _quasi_static_control(omega1, dt_hint=None):
+def _quasi_static_control(omega1):
     """Ramp over ~3 periods of the first mode, then hold with ~critical damping."""
     period = 2 * np.pi / omega1
     ramp = 3 * period
     total = ramp + 4 * period
-    return ramp, f"*CONTROL, SETTLE_TIME={total!r}, DRIVE_TIME=0.0, DAMPING={2 * omega1!r}", total
+    return ramp, f"*CONTROL, SETTLE_TIME={total:.17g}, DRIVE_TIME=0.0, DAMPING={2 * omega1:.17g}", total
 
 
 def _tip(run):
@@ -47,9 +47,9 @@ def test_hex_cantilever_two_elements_thick(case):
         isotropic("M", e, 0.0, rho),
         "*SOLID SECTION, ELSET=SOLID, MATERIAL=M",
         "*BOUNDARY, NSET=XMIN, DOFS=123",
-        f"*CLOAD, NSET=XMAX, DOF=3, FORCE={load / n_tip!r}, RAMP={ramp!r}",
+        f"*CLOAD, NSET=XMAX, DOF=3, FORCE={load / n_tip:.17g}, RAMP={ramp:.17g}",
         control,
-        f"*OUTPUT, HISTORY_DT={total / 100!r}, WATCH=XMAX",
+        f"*OUTPUT, HISTORY_DT={total / 100:.17g}, WATCH=XMAX",
     ]) + "\n"
     tip = _tip(case(mesh, body))
     assert tip["fz"] == pytest.approx(load, rel=1e-9), "applied tip force reported in watch.csv"
@@ -72,11 +72,11 @@ def test_shell_cantilever_strip(case):
     mesh = Mesh(points, [("quad", quads)], {"STRIP": [np.arange(len(quads))]}, sets)
     body = "\n".join([
         isotropic("M", e, 0.0, rho),
-        f"*SHELL SECTION, ELSET=STRIP, MATERIAL=M, THICKNESS={t!r}",
+        f"*SHELL SECTION, ELSET=STRIP, MATERIAL=M, THICKNESS={t:.17g}",
         "*BOUNDARY, NSET=XMIN, DOFS=123456",
-        f"*CLOAD, NSET=XMAX, DOF=3, FORCE={load / (ny + 1)!r}, RAMP={ramp!r}",
+        f"*CLOAD, NSET=XMAX, DOF=3, FORCE={load / (ny + 1):.17g}, RAMP={ramp:.17g}",
         control,
-        f"*OUTPUT, HISTORY_DT={total / 100!r}, WATCH=XMAX",
+        f"*OUTPUT, HISTORY_DT={total / 100:.17g}, WATCH=XMAX",
     ]) + "\n"
     tip = _tip(case(mesh, body))
     assert abs(tip["uz"] / expected - 1) < 0.02, f"shell tip deflection {tip['uz']:.4e}, beam theory {expected:.4e}"
@@ -99,12 +99,12 @@ def test_beam_cantilever(case, direction):
     dof = 3 if direction == "z" else 2
     body = "\n".join([
         isotropic("M", e, 0.3, rho),
-        f"*BEAM SECTION, ELSET=BEAM, MATERIAL=M, SECTION=RECT, WIDTH={b!r}, HEIGHT={h!r}",
+        f"*BEAM SECTION, ELSET=BEAM, MATERIAL=M, SECTION=RECT, WIDTH={b:.17g}, HEIGHT={h:.17g}",
         "0.0, 1.0, 0.0",
         "*BOUNDARY, NSET=ROOT, DOFS=123456",
-        f"*CLOAD, NSET=TIP, DOF={dof}, FORCE={load!r}, RAMP={ramp!r}",
+        f"*CLOAD, NSET=TIP, DOF={dof}, FORCE={load:.17g}, RAMP={ramp:.17g}",
         control,
-        f"*OUTPUT, HISTORY_DT={total / 100!r}, WATCH=TIP",
+        f"*OUTPUT, HISTORY_DT={total / 100:.17g}, WATCH=TIP",
     ]) + "\n"
     tip = _tip(case(mesh, body))
     value = tip["uz"] if direction == "z" else tip["uy"]

@@ -34,12 +34,12 @@ def test_column_buckles_at_euler_load(case, fraction, buckled):
     mesh = Mesh(points, [("line", lines)], {"COLUMN": [np.arange(N)]}, {"ROOT": [0], "TIP": [N]})
     body = "\n".join([
         isotropic("M", E, 0.3, RHO),
-        f"*BEAM SECTION, ELSET=COLUMN, MATERIAL=M, SECTION=CIRC, RADIUS={RADIUS!r}",
+        f"*BEAM SECTION, ELSET=COLUMN, MATERIAL=M, SECTION=CIRC, RADIUS={RADIUS:.17g}",
         "*BOUNDARY, NSET=ROOT, DOFS=123456",
-        f"*CLOAD, NSET=TIP, DOF=1, FORCE={-load!r}, RAMP={ramp!r}",
-        f"*CLOAD, NSET=TIP, DOF=3, FORCE={imperfection!r}, RAMP={ramp!r}",
-        f"*CONTROL, SETTLE_TIME={total!r}, DRIVE_TIME=0.0, DAMPING={0.25 * omega1!r}",
-        f"*OUTPUT, HISTORY_DT={total / 200!r}, WATCH=TIP",
+        f"*CLOAD, NSET=TIP, DOF=1, FORCE={-load:.17g}, RAMP={ramp:.17g}",
+        f"*CLOAD, NSET=TIP, DOF=3, FORCE={imperfection:.17g}, RAMP={ramp:.17g}",
+        f"*CONTROL, SETTLE_TIME={total:.17g}, DRIVE_TIME=0.0, DAMPING={0.25 * omega1:.17g}",
+        f"*OUTPUT, HISTORY_DT={total / 200:.17g}, WATCH=TIP",
     ]) + "\n"
     run = case(mesh, body, timeout=180)
     watch = pd.read_csv(run.outdir / "watch.csv")

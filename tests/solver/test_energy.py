@@ -25,16 +25,16 @@ def test_impact_conserves_energy(case, mu, vx):
     body = (
         isotropic("M", e, nu, rho)
         + "*SOLID SECTION, ELSET=SOLID, MATERIAL=M\n"
-        + f"*GROUND, Z=0.0, MU={mu!r}\n*CONTACT, NSET=ZMIN\n"
-        + f"*INITIAL VELOCITY, NSET=ALL, VX={vx!r}, VZ={vz!r}\n"
-        + f"*CONTROL, SETTLE_TIME=0.0, DRIVE_TIME={duration!r}\n"
-        + f"*OUTPUT, HISTORY_DT={duration / 500!r}\n"
+        + f"*GROUND, Z=0.0, MU={mu:.17g}\n*CONTACT, NSET=ZMIN\n"
+        + f"*INITIAL VELOCITY, NSET=ALL, VX={vx:.17g}, VZ={vz:.17g}\n"
+        + f"*CONTROL, SETTLE_TIME=0.0, DRIVE_TIME={duration:.17g}\n"
+        + f"*OUTPUT, HISTORY_DT={duration / 500:.17g}\n"
     )
     run = case(mesh, body)
     h = run.history()
     ke0 = 0.5 * rho * 0.1 * 0.1 * 0.05 * (vx**2 + vz**2)
     assert h["kinetic_energy"].iloc[0] == pytest.approx(ke0, rel=1e-9)
-    total = h["kinetic_energy"] + h["internal_energy"] + h["contact_energy"] + h["friction_energy"] + h["damping_energy"] - h["external_work"]
+    total = h["kinetic_energy"] + h["internal_energy"] + h["contact_energy"] + h["friction_energy"] + run.damping_energy(h) - h["external_work"]
     error = np.abs(total - ke0).max() / ke0
     assert error < 0.01, f"energy balance off by {error:.3%} of the initial kinetic energy"
     assert run.summary()["energy_error"] < 0.01

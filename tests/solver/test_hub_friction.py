@@ -37,10 +37,10 @@ def test_rigid_wheel_drive_forces(case, omega, vx, vy):
         isotropic("STEEL", 2.0e11, 0.3, 7800.0),
         "*SOLID SECTION, ELSET=WHEEL, MATERIAL=STEEL",
         "*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL, THICKNESS=0.001",
-        f"*HUB, NSET=HUB, MASS=10.0, LOAD={W!r}, OMEGA={omega!r}, VX={vx!r}, VY={vy!r}, RAMP={ramp!r}",
-        f"*GROUND, Z=0.0, MU={MU!r}",
+        f"*HUB, NSET=HUB, MASS=10.0, LOAD={W:.17g}, OMEGA={omega:.17g}, VX={vx:.17g}, VY={vy:.17g}, RAMP={ramp:.17g}",
+        f"*GROUND, Z=0.0, MU={MU:.17g}",
         "*CONTACT, NSET=TREAD",
-        f"*CONTROL, SETTLE_TIME=0.03, DRIVE_TIME={drive!r}, DAMPING=2000.0",
+        f"*CONTROL, SETTLE_TIME=0.03, DRIVE_TIME={drive:.17g}, DAMPING=2000.0",
         "*OUTPUT, HISTORY_DT=0.001",
     ]) + "\n"
     run = case(wheel.mesh, body, timeout=300)

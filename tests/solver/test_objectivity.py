@@ -35,10 +35,10 @@ def test_quarter_turn_is_strain_free(case, axes, spin_axis):
     body = "\n".join([
         MATERIAL,
         section,
-        f"*INITIAL VELOCITY, NSET=ALL, WX={w[0]!r}, WY={w[1]!r}, WZ={w[2]!r}, "
-        f"CX={centre[0]!r}, CY={centre[1]!r}, CZ={centre[2]!r}",
-        f"*CONTROL, SETTLE_TIME=0.0, DRIVE_TIME={duration!r}",
-        f"*OUTPUT, HISTORY_DT={duration / 200!r}, NODES=YES",
+        f"*INITIAL VELOCITY, NSET=ALL, WX={w[0]:.17g}, WY={w[1]:.17g}, WZ={w[2]:.17g}, "
+        f"CX={centre[0]:.17g}, CY={centre[1]:.17g}, CZ={centre[2]:.17g}",
+        f"*CONTROL, SETTLE_TIME=0.0, DRIVE_TIME={duration:.17g}",
+        f"*OUTPUT, HISTORY_DT={duration / 200:.17g}, NODES=YES",
     ]) + "\n"
     run = case(mesh, body, timeout=120)
     history = run.history()

@@ -48,7 +48,8 @@ def _material():
 
 def _timing():
     crossing = EDGE / np.sqrt(min(CONSTANTS["e3"], CONSTANTS["g23"]) / RHO)
-    return 20 * crossing, 80 * crossing, 2 * np.pi / crossing
+    # Damping c = pi / crossing: about critical (2 omega_1) for the block's lowest mode.
+    return 20 * crossing, 80 * crossing, np.pi / crossing
 
 
 def _uniaxial(case, axes, axis):
@@ -60,9 +61,9 @@ def _uniaxial(case, axes, axis):
     lines = [_material(), _section(axes)]
     for a in range(3):
         lines.append(f"*BOUNDARY, NSET={FACE[a]}MIN, DOFS={a + 1}")
-    lines.append(f"*BOUNDARY, NSET={FACE[axis]}MAX, DOFS={axis + 1}, VALUE={delta!r}, RAMP={ramp!r}")
-    lines.append(f"*CONTROL, SETTLE_TIME={total!r}, DRIVE_TIME=0.0, DAMPING={damping!r}")
-    lines.append(f"*OUTPUT, HISTORY_DT={total / 20!r}, NODES=YES")
+    lines.append(f"*BOUNDARY, NSET={FACE[axis]}MAX, DOFS={axis + 1}, VALUE={delta:.17g}, RAMP={ramp:.17g}")
+    lines.append(f"*CONTROL, SETTLE_TIME={total:.17g}, DRIVE_TIME=0.0, DAMPING={damping:.17g}")
+    lines.append(f"*OUTPUT, HISTORY_DT={total / 20:.17g}, NODES=YES")
     run = case(mesh, "\n".join(lines) + "\n", name=f"uniaxial{axis}")
     nodes = node_table(run)
     loaded = nodes.loc[mesh.labels(f"{FACE[axis]}MAX")]
@@ -89,9 +90,9 @@ def _shear(case, axes, i, j):
         u[i] = gamma / 2 * rel[j]
         u[j] = gamma / 2 * rel[i]
         for a in range(3):
-            lines.append(f"*BOUNDARY, NSET=P{node + 1}, DOFS={a + 1}, VALUE={u[a]!r}, RAMP={ramp!r}")
-    lines.append(f"*CONTROL, SETTLE_TIME={total!r}, DRIVE_TIME=0.0, DAMPING={damping!r}")
-    lines.append(f"*OUTPUT, HISTORY_DT={total / 20!r}, NODES=YES")
+            lines.append(f"*BOUNDARY, NSET=P{node + 1}, DOFS={a + 1}, VALUE={u[a]:.17g}, RAMP={ramp:.17g}")
+    lines.append(f"*CONTROL, SETTLE_TIME={total:.17g}, DRIVE_TIME=0.0, DAMPING={damping:.17g}")
+    lines.append(f"*OUTPUT, HISTORY_DT={total / 20:.17g}, NODES=YES")
     run = case(mesh, "\n".join(lines) + "\n", name=f"shear{i}{j}")
     nodes = node_table(run)
     face = nodes.loc[mesh.labels(f"{FACE[j]}MAX")]

@@ -78,9 +78,9 @@ def test_linear_field_gives_uniform_stress(case, material):
     for node in boundary:
         u = GRAD @ mesh.points[node]
         for dof in range(3):
-            lines.append(f"*BOUNDARY, NSET=P{node + 1}, DOFS={dof + 1}, VALUE={u[dof]!r}, RAMP={ramp!r}")
-    lines.append(f"*CONTROL, SETTLE_TIME={total!r}, DRIVE_TIME=0.0, DAMPING={2 * np.pi / crossing!r}")
-    lines.append(f"*OUTPUT, HISTORY_DT={total / 50!r}, NODES=YES, ELEMENTS=YES")
+            lines.append(f"*BOUNDARY, NSET=P{node + 1}, DOFS={dof + 1}, VALUE={u[dof]:.17g}, RAMP={ramp:.17g}")
+    lines.append(f"*CONTROL, SETTLE_TIME={total:.17g}, DRIVE_TIME=0.0, DAMPING={2 * np.pi / crossing:.17g}")
+    lines.append(f"*OUTPUT, HISTORY_DT={total / 50:.17g}, NODES=YES, ELEMENTS=YES")
     run = case(mesh, "\n".join(lines) + "\n")
 
     nodes = node_table(run)

@@ -33,27 +33,43 @@ def _block_with_skin():
                 {"SOLID": [np.arange(8), np.array([], int)], "SKIN": [np.array([], int), np.arange(4)]}, sets)
 
 
-def test_strain_history_of_uniform_strain(case):
+RAMP, TOTAL, STRAIN_DT = 0.02, 0.03, 0.004
+
+
+def _run_uniform_strain(case):
     mesh = _block_with_skin()
-    ramp, total, strain_dt = 0.02, 0.03, 0.004
+    ramp, total, strain_dt = RAMP, TOTAL, STRAIN_DT
     lines = [isotropic("M", 1.0e6, 0.3, 500.0), "*SOLID SECTION, ELSET=SOLID, MATERIAL=M",
              isotropic("S", 1.0e6, 0.3, 500.0), "*SHELL SECTION, ELSET=SKIN, MATERIAL=S, THICKNESS=0.001"]
     for n, x in enumerate(mesh.points):
         u = GRAD @ x
         for dof in range(3):
-            lines.append(f"*BOUNDARY, NSET=P{n + 1}, DOFS={dof + 1}, VALUE={u[dof]!r}, RAMP={ramp!r}")
-    lines += [f"*CONTROL, SETTLE_TIME={total!r}, DRIVE_TIME=0.0",
-              f"*OUTPUT, HISTORY_DT=0.001, STRAINS=YES, STRAIN_DT={strain_dt!r}, FRAMES=3"]
-    run = case(mesh, "\n".join(lines) + "\n")
+            lines.append(f"*BOUNDARY, NSET=P{n + 1}, DOFS={dof + 1}, VALUE={u[dof]:.17g}, RAMP={ramp:.17g}")
+    lines += [f"*CONTROL, SETTLE_TIME={total:.17g}, DRIVE_TIME=0.0",
+              f"*OUTPUT, HISTORY_DT=0.001, STRAINS=YES, STRAIN_DT={strain_dt:.17g}, FRAMES=3"]
+    return mesh, case(mesh, "\n".join(lines) + "\n")
+
+
+def test_strain_history_of_uniform_strain(case):
+    mesh, run = _run_uniform_strain(case)
+    ramp, total, strain_dt = RAMP, TOTAL, STRAIN_DT
     times, labels, strains = read_strain_history(run.outdir / "strains.bin")
     np.testing.assert_array_equal(labels, np.arange(1, 9))
+    # Frames fall on time steps: each within one step of its nominal time, the last at the end.
+    step = run.summary()["dt_used"]
     expected_times = np.append(np.arange(0.0, total - 1e-12, strain_dt), total)
-    np.testing.assert_allclose(times, expected_times, rtol=0, atol=1e-9)
+    assert len(times) == len(expected_times), times
+    np.testing.assert_allclose(times, expected_times, rtol=0, atol=step * (1 + 1e-9))
+    assert times[-1] == pytest.approx(total, abs=1e-12)
     target = np.array([GRAD[0, 0], GRAD[1, 1], GRAD[2, 2], 2 * GRAD[0, 1], 2 * GRAD[1, 2], 2 * GRAD[2, 0]])
     expected = np.minimum(times / ramp, 1.0)[:, None, None] * target[None, None, :]
     assert strains.dtype == np.float32
     np.testing.assert_allclose(strains, np.broadcast_to(expected, strains.shape), rtol=0, atol=1e-6 * np.abs(target).max())
 
+
+def test_vtk_frames_of_uniform_strain(case):
+    mesh, run = _run_uniform_strain(case)
+    total = TOTAL
     # VTK frames: readable by meshio, the mesh's points, and listed in the .pvd series.
     pvd = ET.parse(run.outdir / "frames.pvd").getroot()
     datasets = pvd.findall(".//DataSet")

@@ -28,9 +28,9 @@ def test_bar_wave_arrives_at_bar_speed(case):
     body = "\n".join([
         isotropic("M", E, 0.0, RHO),
         "*SOLID SECTION, ELSET=SOLID, MATERIAL=M",
-        f"*BOUNDARY, NSET=XMIN, DOFS=1, TYPE=VELOCITY, VALUE={V0!r}, RAMP={ramp!r}",
-        f"*CONTROL, SETTLE_TIME=0.0, DRIVE_TIME={total!r}",
-        f"*OUTPUT, HISTORY_DT={transit / 400!r}, WATCH=XMAX",
+        f"*BOUNDARY, NSET=XMIN, DOFS=1, TYPE=VELOCITY, VALUE={V0:.17g}, RAMP={ramp:.17g}",
+        f"*CONTROL, SETTLE_TIME=0.0, DRIVE_TIME={total:.17g}",
+        f"*OUTPUT, HISTORY_DT={transit / 400:.17g}, WATCH=XMAX",
     ]) + "\n"
     run = case(mesh, body)
     watch = pd.read_csv(run.outdir / "watch.csv")
@@ -41,7 +41,6 @@ def test_bar_wave_arrives_at_bar_speed(case):
     window = (t > 1.3 * transit) & (t < 2.8 * transit)
     slope, intercept = np.polyfit(t[window], u[window], 1)
     arrival = -intercept / slope - ramp / 2
-    assert slope == np.float64(slope)
     assert abs(slope / (2 * V0) - 1) < 0.02, f"free-end velocity {slope:.4e}, expected 2 v0 = {2 * V0:.4e}"
     measured_c = LENGTH / arrival
     assert abs(measured_c / c - 1) < 0.02, f"wave speed {measured_c:.3f} m/s, sqrt(E/rho) = {c:.3f} m/s"

@@ -176,9 +176,9 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=
     """
     case = SCENARIOS[scenario]
     k = float(compression)
-    ground = f"*GROUND, Z=0.0, MU={case['mu']!r}" + (f", PENALTY={penalty!r}" if penalty else "")
-    control = (f"*CONTROL, SETTLE_TIME={settle_time!r}, DRIVE_TIME={real_drive_time / k!r}, DAMPING={damping!r}"
-               + (f", DT={dt!r}" if dt else ""))
+    ground = f"*GROUND, Z=0.0, MU={case['mu']:.17g}" + (f", PENALTY={penalty:.17g}" if penalty else "")
+    control = (f"*CONTROL, SETTLE_TIME={settle_time:.17g}, DRIVE_TIME={real_drive_time / k:.17g}, DAMPING={damping:.17g}"
+               + (f", DT={dt:.17g}" if dt else ""))
     total = settle_time + real_drive_time / k
     lines = [
         f"** {scenario} scenario (thesis Table 6-1), drive compressed {k:g} times",
@@ -188,16 +188,16 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=
         "*MATERIAL, NAME=STEEL, TYPE=ISOTROPIC",
         ", ".join(repr(float(v)) for v in STEEL_304),
         "*SOLID SECTION, ELSET=WHEEL, MATERIAL=CORE, AXES=CARTESIAN",
-        f"*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL, THICKNESS={band_thickness!r}",
-        f"*HUB, NSET=HUB, MASS={hub_mass!r}, LOAD={case['load']!r}, OMEGA={case['omega'] * k!r}, "
-        f"VX={case['vx'] * k!r}, VY={case['vy'] * k!r}, RAMP={real_ramp / k!r}",
+        f"*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL, THICKNESS={band_thickness:.17g}",
+        f"*HUB, NSET=HUB, MASS={hub_mass:.17g}, LOAD={case['load']:.17g}, OMEGA={case['omega'] * k:.17g}, "
+        f"VX={case['vx'] * k:.17g}, VY={case['vy'] * k:.17g}, RAMP={real_ramp / k:.17g}",
         ground,
     ]
     if scenario == "obstacle":
-        lines.append(f"*OBSTACLE, X={step_x!r}, HEIGHT={step_height!r}")
+        lines.append(f"*OBSTACLE, X={step_x:.17g}, HEIGHT={step_height:.17g}")
     lines += [
         "*CONTACT, NSET=TREAD",
         control,
-        f"*OUTPUT, HISTORY_DT={history_dt or total / 500!r}" + extra_output,
+        f"*OUTPUT, HISTORY_DT={history_dt or total / 500:.17g}" + extra_output,
     ]
     return "\n".join(lines) + "\n"
