@@ -178,7 +178,7 @@ properties:
         type: object
         $ref: "#/$defs/scenario"
         description: Skid-steer manoeuvre; gives the maximum lateral deflection.
-        default: {load: 490.5, omega: 0.29, vx: 0.0, vy: 0.3, mu: 0.3, obstacle_height: 0.0, drive_distance: 0.05}
+        default: {load: 490.5, omega: 0.29, vx: 0.0, vy: 0.3, mu: 0.3, obstacle_height: 0.0, drive_distance: 0.15}
       obstacle:
         type: object
         $ref: "#/$defs/scenario"
@@ -198,13 +198,13 @@ properties:
           Factor (-) by which the drive velocities and spin rate are raised and the drive
           time shortened (same distance and slip): the drive is quasi-static, so this buys
           steps at the price of inertia effects.
-        default: 10.0
+        default: 1.0
       settle_time:
         type: number
         exclusiveMinimum: 0
         maximum: 100
         description: Settling phase, load ramped on with damping (s).
-        default: 0.1
+        default: 0.3
       settle_damping:
         type: number
         minimum: 0
@@ -225,7 +225,7 @@ properties:
         type: number
         minimum: 0
         description: Target time step for mass scaling (s); 0 = the stable step, no scaling.
-        default: 2.0e-5
+        default: 0.0
       gravity:
         type: number
         minimum: 0
