@@ -41,11 +41,12 @@ wsStatus wsError_Set(wsError *err, const char *file, int line, const char *fmt, 
     va_start(ap, fmt);
     vsnprintf(err->msg, sizeof err->msg, fmt, ap);
     va_end(ap);
-    /* one line only: a message must never break the one-line contract */
+    /* one printable line only: raw bytes of a bad deck must never break the
+     * one-line contract (vertical tabs, form feeds, non-ASCII separators) */
     for (char *c = err->msg; *c; ++c)
-        if (*c == '\n' || *c == '\r') *c = ' ';
+        if ((unsigned char)*c < 0x20 || (unsigned char)*c >= 0x7f) *c = '?';
     for (char *c = err->file; *c; ++c)
-        if (*c == '\n' || *c == '\r') *c = '?';
+        if ((unsigned char)*c < 0x20 || (unsigned char)*c >= 0x7f) *c = '?';
     return ws_errInput;
 }
 
@@ -58,7 +59,7 @@ wsStatus wsError_Run(wsError *err, const char *fmt, ...)
     vsnprintf(err->msg, sizeof err->msg, fmt, ap);
     va_end(ap);
     for (char *c = err->msg; *c; ++c)
-        if (*c == '\n' || *c == '\r') *c = ' ';
+        if ((unsigned char)*c < 0x20 || (unsigned char)*c >= 0x7f) *c = '?';
     return ws_errRun;
 }
 

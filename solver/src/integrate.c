@@ -275,7 +275,7 @@ static void boundaryConditions(wsModel *m, double t, double dt, double loadFacto
  * prescribed DOFs r = m a - f; work of loads, gravity, reactions and hub. */
 static void energies(wsModel *m, wsWork *w, double dt, double c)
 {
-    double ke = 0.0, work = 0.0, damp = 0.0;
+    double ke = 0.0, work = 0.0, damp = 0.0, wabs = 0.0;
     double hubF[3] = {0, 0, 0}, hubT = 0.0;
     for (int i = 0; i < m->nn; ++i) {
         m->rx[i] = m->ry[i] = m->rz[i] = 0.0;
@@ -283,7 +283,9 @@ static void energies(wsModel *m, wsWork *w, double dt, double c)
         double mi = m->mass[i];
         double vm[3] = {0.5 * (w->vox[i] + m->vx[i]), 0.5 * (w->voy[i] + m->vy[i]), 0.5 * (w->voz[i] + m->vz[i])};
         ke += 0.5 * mi * wsDot3(vm, vm);
-        work += dt * (w->fex[i] * vm[0] + w->fey[i] * vm[1] + w->fez[i] * vm[2]);
+        double pe = dt * (w->fex[i] * vm[0] + w->fey[i] * vm[1] + w->fez[i] * vm[2]);
+        work += pe;
+        wabs += fabs(pe);
         int constrained = m->hubNode[i] || m->fixMask[i];
         double r[3] = {0, 0, 0};
         if (constrained) {
@@ -298,6 +300,7 @@ static void energies(wsModel *m, wsWork *w, double dt, double c)
             m->ry[i] = r[1];
             m->rz[i] = r[2];
             work += dt * wsDot3(r, vm);
+            wabs += dt * fabs(wsDot3(r, vm));
         } else {
             damp += dt * c * mi * (w->vox[i] * vm[0] + w->voy[i] * vm[1] + w->voz[i] * vm[2]);
         }
@@ -340,6 +343,7 @@ static void energies(wsModel *m, wsWork *w, double dt, double c)
     }
     m->ke = ke;
     m->work += work;
+    m->workAbs += wabs;
     m->dampE += damp;
 }
 

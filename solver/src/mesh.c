@@ -79,7 +79,7 @@ static wsStatus readSetCard(wsMesh *m, const wsDeck *d, int ci, int isElement)
                 return wsLine_Error(d, l, "GENERATE needs first, last [, step]");
             long step = n == 3 ? v[2] : 1;
             if (v[1] < v[0]) return wsLine_Error(d, l, "GENERATE: last < first");
-            if ((v[1] - v[0]) / step > 100000000L) return wsLine_Error(d, l, "GENERATE range too large");
+            if ((v[1] - v[0]) / step > 10000000L) return wsLine_Error(d, l, "GENERATE range too large (more than 1e7 labels)");
             for (long q = v[0]; q <= v[1]; q += step) setAdd(set, q, li);
         } else {
             for (int i = 0; i < n; ++i) setAdd(set, v[i], li);
@@ -171,8 +171,8 @@ wsStatus wsMesh_Read(wsMesh *m, const wsDeck *d)
                 double v[8];
                 int n;
                 if ((s = wsLine_Numbers(d, l, v, 8, &n))) goto fail;
-                if (n < 2 || n > 4) {
-                    s = wsLine_Error(d, l, "*NODE line needs label, x, y, z");
+                if (n != 4) {
+                    s = wsLine_Error(d, l, "*NODE line needs label, x, y, z (got %d values)", n);
                     goto fail;
                 }
                 if (v[0] != (double)(long)v[0] || v[0] < 1 || v[0] > 2147483647.0) {

@@ -120,7 +120,7 @@ struct wsModel {
     long steps, nStepsPlanned;
     double t;
     /* energies */
-    double ke, ie, ce, fricE, dampE, work, e0, energyRef, energyError;
+    double ke, ie, ce, fricE, dampE, work, workAbs, e0, energyRef, energyError, energyFloor;
     /* objectives over the drive phase */
     double maxLat, maxTors, sumArea2, sumTorque, sumFx, sumFy;
     long nDrive, nDriveHalf;

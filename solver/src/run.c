@@ -81,7 +81,11 @@ static int checkEnergy(wsModel *m, long n)
     if (n == 0) m->e0 = total;
     m->energyRef = fmax(m->energyRef, fmax(fmax(m->ke, m->ie), fmax(fabs(m->work), m->dampE + m->fricE)));
     m->energyError = m->energyRef > 0.0 ? fabs(total - m->e0) / m->energyRef : 0.0;
-    if (n > 100 && m->energyRef > 1e-200 && m->energyError > m->control.energyTol) {
+    /* runaway: the error is large even against all the energy that flowed in
+     * and out through loads and supports (start-up transients of a stiff
+     * model exchange much more energy than they keep) */
+    double ref = fmax(fmax(m->energyRef, m->workAbs), m->energyFloor);
+    if (n > 100 && ref > 1e-200 && fabs(total - m->e0) > m->control.energyTol * ref) {
         snprintf(m->failReason, sizeof m->failReason, "runaway energy: relative energy error %.3g > ENERGY_TOL %.3g at t = %.6g s",
                  m->energyError, m->control.energyTol, m->t);
         return 1;
@@ -108,6 +112,23 @@ wsStatus wsModel_Run(wsModel *m, const wsRunDef *def, wsError *err)
         }
     }
     m->nStepsPlanned = N;
+    /* energy floor of the runaway check: 1e-3 of the work of the applied loads
+     * over the model size (a start-up transient stays far below it, an
+     * instability does not) */
+    {
+        double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300}, F = m->hub.load;
+        for (int i = 0; i < m->nn; ++i) {
+            double p[3] = {m->X[i], m->Y[i], m->Z[i]};
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = fmin(lo[k], p[k]);
+                hi[k] = fmax(hi[k], p[k]);
+            }
+        }
+        F += fabs(m->control.gravity) * (m->physMass + m->hub.mass);
+        for (int k = 0; k < m->nload; ++k) F += fabs(m->load[k].force) * m->mesh.sets[m->load[k].set].n;
+        double L = sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+        m->energyFloor = 1e-3 * F * L;
+    }
     wsOutputFiles o;
     wsStatus s = wsOutput_Open(&o, m, def->outdir, err);
     if (s) return s;
@@ -134,11 +155,11 @@ wsStatus wsModel_Run(wsModel *m, const wsRunDef *def, wsError *err)
         /* output times on a fixed grid, compared in step units to stay exact */
         if (n == N || m->t + 0.5 * m->dt >= (double)nextH * hdt) {
             wsOutput_History(&o, m);
-            while ((double)nextH * hdt <= m->t + 0.5 * m->dt) ++nextH;
+            nextH = (long)floor((m->t + 0.5 * m->dt) / hdt) + 1;
         }
         if (o.strains && (n == N || m->t + 0.5 * m->dt >= (double)nextS * sdt)) {
             wsOutput_Strains(&o, m);
-            while ((double)nextS * sdt <= m->t + 0.5 * m->dt) ++nextS;
+            nextS = (long)floor((m->t + 0.5 * m->dt) / sdt) + 1;
         }
         if (nframes > 0) {
             double tf = T > 0.0 ? T * (double)(nextFrame + 1) / nframes : 0.0;
