@@ -32,6 +32,8 @@ rule optimise_system:
 
 
 rule compute_fronts:
+    input:
+        optima="results/{campaign}/system/optima.parquet",
     output:
         fronts="results/{campaign}/system/fronts.parquet",
     params:

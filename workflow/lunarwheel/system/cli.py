@@ -48,14 +48,24 @@ def run_optimise(params, out_dir, log=print):
 
 
 def run_fronts(params, out_dir, log=print):
-    """NSGA-II fronts of both missions in the hand-off reading; write fronts.parquet."""
+    """NSGA-II fronts of both missions in the hand-off reading; write fronts.parquet.
+
+    The single-objective optima in ``out_dir/optima.parquet``, when present, seed the
+    initial populations.
+    """
     budget = params["budget"]
     reading_name = params["section"]["reading"]
+    optima_path = Path(out_dir) / "optima.parquet"
+    optima = pd.read_parquet(optima_path) if optima_path.exists() else None
     frames = []
     for mission in ("prospecting", "berm"):
         problem = make_problem(mission, params, get_reading(reading_name))
+        seeds = None
+        if optima is not None:
+            rows = optima[(optima["reading"] == reading_name) & (optima["mission"] == mission)]
+            seeds = rows[list(optimise.DESIGN_COLUMNS)].to_dict("records")
         frame = optimise.nsga_front(problem, reading_name, budget["nsga_population"],
-                                    budget["nsga_generations"], budget["seed"])
+                                    budget["nsga_generations"], budget["seed"], seeds)
         log(f"fronts: {mission}: {len(frame)} non-dominated designs")
         frames.append(frame)
     fronts = pd.concat(frames, ignore_index=True)

@@ -23,6 +23,7 @@ from .problems import OBJECTIVES, make_problem
 from .readings import get_reading
 
 __all__ = [
+    "DESIGN_COLUMNS",
     "METRIC_COLUMNS",
     "Evaluator",
     "solve_slsqp",
@@ -32,6 +33,7 @@ __all__ = [
     "nsga_front",
 ]
 
+DESIGN_COLUMNS = ("D_w", "b_w", "D_h", "K_V", "K_L", "K_T")
 METRIC_COLUMNS = (
     "P_total", "P_climb", "P_level", "P_turn", "P_empty", "P_full", "P_ex",
     "E_total", "L_total", "t_total",
@@ -268,12 +270,28 @@ def solve_all(params, readings, budget, objectives=None):
     return pd.DataFrame(rows)
 
 
-def nsga_front(problem, reading_name, population=40, generations=40, seed=1):
+def _initial_population(problem, size, seed, seeds):
+    rng = np.random.default_rng(seed)
+    X = rng.uniform(0.0, 1.0, (size, problem.n_var))
+    for i, design in enumerate(list(seeds or [])[:size]):
+        X[i] = np.clip(problem.scaled(design), 0.0, 1.0)
+    return X
+
+
+def nsga_front(problem, reading_name, population=40, generations=40, seed=1, seeds=None):
     """NSGA-II front (pymoo) of all the objectives of one mission.
 
     Objectives are scaled by their value at the centre of the box for the search; the
     returned frame has the SI values of every objective and the design of each
     non-dominated feasible point.
+
+    Parameters
+    ----------
+    seeds : sequence of dict, optional
+        Designs (SI dicts, e.g. the single-objective optima) put into the initial
+        population; the rest is uniform random. The feasible set of the prospecting
+        problem is a thin slab of K_V (2.1-4.9 kN/m of 1-250 kN/m), which a small random
+        population can miss entirely.
     """
     from pymoo.algorithms.moo.nsga2 import NSGA2
     from pymoo.optimize import minimize
@@ -283,7 +301,8 @@ def nsga_front(problem, reading_name, population=40, generations=40, seed=1):
     scales = [abs(centre[OBJECTIVES[key][1]]) or 1.0 for key in keys]
     res = minimize(
         _pymoo_problem(problem, keys, scales),
-        NSGA2(pop_size=population, eliminate_duplicates=True),
+        NSGA2(pop_size=population, sampling=_initial_population(problem, population, seed, seeds),
+              eliminate_duplicates=True),
         ("n_gen", generations),
         seed=seed,
         verbose=False,
