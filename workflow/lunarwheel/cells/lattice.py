@@ -107,6 +107,10 @@ class Lattice:
             raise ValueError(f"lattice {self.name}: a strut references a node outside 0..{len(self.nodes) - 1}")
         if not self.names:
             self.names = tuple(f"strut{k}" for k in range(len(self.ends)))
+        bad = ~np.isfinite(self.t) | (self.t <= 0.0)
+        if np.any(bad):
+            k = int(np.argmax(bad))
+            raise ValueError(f"lattice {self.name}: strut {self.names[k]} thickness must be positive, got {self.t[k]} m")
         if np.any(self.lengths() <= 0.0):
             raise ValueError(f"lattice {self.name}: strut {self.names[int(np.argmin(self.lengths()))]} has zero length")
 
