@@ -14,6 +14,12 @@ balancing the friction moment about the axle:
 
 Required within 2 % (means over the second half of the drive phase, as summary.json reports
 them), and lateral and torsional deflections below 1e-6 (m, rad) for a wheel this stiff.
+
+A faceted (meshed) rigid wheel rolled through an angle phi has its contact node phi off the
+bottom, and the normal load then adds a moment W R sin(phi) that is geometry, not friction.
+So the rates are scaled down (same slip direction as the Table 6-1 maneuver, omega R / v_y =
+0.295) until the wheel turns by < 1e-3 rad during the drive: that moment stays < 0.5 % of the
+friction moment.
 """
 
 import numpy as np
@@ -27,12 +33,12 @@ W, MU = 490.5, 0.3
 
 @pytest.mark.parametrize(
     "omega, vx, vy",
-    [(0.29, 0.0, 0.3), (0.29, 0.1, 0.0), (0.29, 0.0, 0.0)],
-    ids=["maneuver", "forward-skid", "spin-in-place"],
+    [(0.0029, 0.0, 0.003), (0.0, 0.003, 0.0), (0.008, 0.0, 0.0)],
+    ids=["maneuver-direction", "locked-skid", "spin-in-place"],
 )
 def test_rigid_wheel_drive_forces(case, omega, vx, vy):
     wheel = wheel_mesh(n_radial=1, n_circ=36, n_axial=2)
-    ramp, drive = 0.02, 0.2
+    ramp, drive = 0.02, 0.12
     body = "\n".join([
         isotropic("STEEL", 2.0e11, 0.3, 7800.0),
         "*SOLID SECTION, ELSET=WHEEL, MATERIAL=STEEL",
@@ -49,7 +55,7 @@ def test_rigid_wheel_drive_forces(case, omega, vx, vy):
     drive_rows = history[history["phase"] == 1]
     late = drive_rows[drive_rows["time"] >= drive_rows["time"].iloc[0] + drive / 2]
     rolling_radius = late["hub_z"].mean()
-    assert rolling_radius == pytest.approx(0.305, abs=1e-4)
+    assert rolling_radius == pytest.approx(0.305, abs=1e-5), "the contact node left the bottom"
     slip = np.array([vx - omega * rolling_radius, vy])
     s = slip / np.linalg.norm(slip)
     expected = {"mean_hub_fx": MU * W * s[0], "mean_hub_fy": MU * W * s[1],
