@@ -31,7 +31,7 @@ static double driveRamp(const wsModel *m, double t)
     return r > 1.0 ? 1.0 : r;
 }
 
-void wsHub_Advance(wsModel *m, double t, double dt, double loadFactor, double damping)
+void wsHub_Advance(wsModel *m, double t, double dt, double dtv, double loadFactor, double damping)
 {
     wsHub *h = &m->hub;
     if (!h->present) return;
@@ -45,8 +45,9 @@ void wsHub_Advance(wsModel *m, double t, double dt, double loadFactor, double da
         fzWheel += m->fiz[i];
     }
     double g = m->control.gravity * loadFactor;
-    double az = (fz - h->load * loadFactor - h->mass * g - damping * h->massTotal * h->v[2]) / h->massTotal;
-    h->v[2] += dt * az;
+    double az = (fz - h->load * loadFactor - h->mass * g) / h->massTotal;
+    double decay = exp(-damping * dtv), phi = damping * dtv > 1e-12 ? (1.0 - decay) / (damping * dtv) : 1.0;
+    h->v[2] = decay * h->v[2] + dtv * phi * az;
     h->fz = fzWheel;
     /* horizontal velocity and spin prescribed at t^{n+1/2} */
     double r = driveRamp(m, t + 0.5 * dt);

@@ -201,9 +201,13 @@ static void externalForces(wsModel *m, wsWork *w, double t)
     }
 }
 
-/* v^{n+1/2} = v^{n-1/2} + dt (f - c m v^{n-1/2}) / m on every free node */
-static void velocities(wsModel *m, wsWork *w, double dt, double c)
+/* v^{n+1/2} from v^{n-1/2} under f and the damping force -c m v, integrated
+ * exactly over the step: v+ = v- e^{-c dt} + dt (f/m) (1 - e^{-c dt})/(c dt),
+ * stable for any c dt (heavy damping relaxes a stiff model monotonically).
+ * dtv is dt, or dt/2 on the first step (v^0 is given at t = 0). */
+static void velocities(wsModel *m, wsWork *w, double dtv, double c)
 {
+    double decay = exp(-c * dtv), phi = c * dtv > 1e-12 ? (1.0 - decay) / (c * dtv) : 1.0 - 0.5 * c * dtv;
     for (int i = 0; i < m->nn; ++i) {
         w->vox[i] = m->vx[i];
         w->voy[i] = m->vy[i];
@@ -218,22 +222,22 @@ static void velocities(wsModel *m, wsWork *w, double dt, double c)
         m->my[i] = m->miy[i] + w->mey[i];
         m->mz[i] = m->miz[i] + w->mez[i];
         if (!m->active[i] || m->hubNode[i] || m->mass[i] <= 0.0) continue;
-        double im = 1.0 / m->mass[i];
-        m->vx[i] += dt * (m->fx[i] * im - c * m->vx[i]);
-        m->vy[i] += dt * (m->fy[i] * im - c * m->vy[i]);
-        m->vz[i] += dt * (m->fz[i] * im - c * m->vz[i]);
+        double h = dtv * phi / m->mass[i];
+        m->vx[i] = decay * m->vx[i] + h * m->fx[i];
+        m->vy[i] = decay * m->vy[i] + h * m->fy[i];
+        m->vz[i] = decay * m->vz[i] + h * m->fz[i];
         if (m->hasRot[i] && m->jrot[i] > 0.0) {
             /* isotropic rotary inertia: J w' = M (no gyroscopic term) */
-            double ij = 1.0 / m->jrot[i];
-            m->wx[i] += dt * (m->mx[i] * ij - c * m->wx[i]);
-            m->wy[i] += dt * (m->my[i] * ij - c * m->wy[i]);
-            m->wz[i] += dt * (m->mz[i] * ij - c * m->wz[i]);
+            double hj = dtv * phi / m->jrot[i];
+            m->wx[i] = decay * m->wx[i] + hj * m->mx[i];
+            m->wy[i] = decay * m->wy[i] + hj * m->my[i];
+            m->wz[i] = decay * m->wz[i] + hj * m->mz[i];
         }
     }
 }
 
 /* Prescribed DOFs (later *BOUNDARY cards win) and the hub. */
-static void boundaryConditions(wsModel *m, double t, double dt, double loadFactor, double c)
+static void boundaryConditions(wsModel *m, double t, double dt, double dtv, double loadFactor, double c)
 {
     for (int b = 0; b < m->nbc; ++b) {
         const wsBoundary *bc = &m->bc[b];
@@ -252,7 +256,7 @@ static void boundaryConditions(wsModel *m, double t, double dt, double loadFacto
         }
     }
     if (m->hub.present) {
-        wsHub_Advance(m, t, dt, loadFactor, c);
+        wsHub_Advance(m, t, dt, dtv, loadFactor, c);
         const wsSet *set = &m->mesh.sets[m->hub.set];
         double ct = cos(m->hub.theta), st = sin(m->hub.theta);
         for (int q = 0; q < set->n; ++q) {
@@ -271,53 +275,61 @@ static void boundaryConditions(wsModel *m, double t, double dt, double loadFacto
     }
 }
 
-/* Energies at t^n with v^n = (v^{n-1/2} + v^{n+1/2})/2; reactions at
- * prescribed DOFs r = m a - f; work of loads, gravity, reactions and hub. */
-static void energies(wsModel *m, wsWork *w, double dt, double c)
+/* Energies at t^n with v^n = (v^{n-1/2} + v^{n+1/2})/2 (v^0 on the first
+ * step); reactions at prescribed DOFs r = m a - f; work of loads, gravity,
+ * reactions and hub; damping dissipation from the damping force that the
+ * velocity update applied, f_d = m (v+ - v-)/dtv - f. */
+static void energies(wsModel *m, wsWork *w, double dtv, int first)
 {
     double ke = 0.0, work = 0.0, damp = 0.0, wabs = 0.0;
     double hubF[3] = {0, 0, 0}, hubT = 0.0;
+    double dw = dtv; /* length of the interval the increments cover */
     for (int i = 0; i < m->nn; ++i) {
         m->rx[i] = m->ry[i] = m->rz[i] = 0.0;
         if (!m->active[i]) continue;
         double mi = m->mass[i];
-        double vm[3] = {0.5 * (w->vox[i] + m->vx[i]), 0.5 * (w->voy[i] + m->vy[i]), 0.5 * (w->voz[i] + m->vz[i])};
-        ke += 0.5 * mi * wsDot3(vm, vm);
-        double pe = dt * (w->fex[i] * vm[0] + w->fey[i] * vm[1] + w->fez[i] * vm[2]);
+        double vo[3] = {w->vox[i], w->voy[i], w->voz[i]}, vn[3] = {m->vx[i], m->vy[i], m->vz[i]};
+        double f[3] = {m->fx[i], m->fy[i], m->fz[i]};
+        double vm[3], vk[3];
+        for (int k = 0; k < 3; ++k) {
+            vm[k] = 0.5 * (vo[k] + vn[k]);
+            vk[k] = first ? vo[k] : vm[k];
+        }
+        ke += 0.5 * mi * wsDot3(vk, vk);
+        double pe = dw * (w->fex[i] * vm[0] + w->fey[i] * vm[1] + w->fez[i] * vm[2]);
         work += pe;
         wabs += fabs(pe);
-        int constrained = m->hubNode[i] || m->fixMask[i];
         double r[3] = {0, 0, 0};
-        if (constrained) {
-            double a[3] = {(m->vx[i] - w->vox[i]) / dt, (m->vy[i] - w->voy[i]) / dt, (m->vz[i] - w->voz[i]) / dt};
-            double f[3] = {m->fx[i], m->fy[i], m->fz[i]};
-            for (int k = 0; k < 3; ++k) {
-                int fixed = m->hubNode[i] || (m->fixMask[i] & (1 << k));
-                if (fixed) r[k] = mi * a[k] - f[k];
-                else damp += dt * c * mi * (k == 0 ? w->vox[i] : k == 1 ? w->voy[i] : w->voz[i]) * vm[k];
-            }
-            m->rx[i] = r[0];
-            m->ry[i] = r[1];
-            m->rz[i] = r[2];
-            work += dt * wsDot3(r, vm);
-            wabs += dt * fabs(wsDot3(r, vm));
-        } else {
-            damp += dt * c * mi * (w->vox[i] * vm[0] + w->voy[i] * vm[1] + w->voz[i] * vm[2]);
+        for (int k = 0; k < 3; ++k) {
+            double g = mi * (vn[k] - vo[k]) / dtv - f[k];
+            int fixed = m->hubNode[i] || (m->fixMask[i] & (1 << k));
+            if (fixed) r[k] = g;
+            else damp -= dw * g * vm[k];
         }
+        m->rx[i] = r[0];
+        m->ry[i] = r[1];
+        m->rz[i] = r[2];
+        double pr = dw * wsDot3(r, vm);
+        work += pr;
+        wabs += fabs(pr);
         if (m->hasRot[i]) {
             double j = m->jrot[i];
-            double wm[3] = {0.5 * (w->wox[i] + m->wx[i]), 0.5 * (w->woy[i] + m->wy[i]), 0.5 * (w->woz[i] + m->wz[i])};
-            ke += 0.5 * j * wsDot3(wm, wm);
-            work += dt * (w->mex[i] * wm[0] + w->mey[i] * wm[1] + w->mez[i] * wm[2]);
-            double rr[3] = {0, 0, 0};
             double wo[3] = {w->wox[i], w->woy[i], w->woz[i]}, wn[3] = {m->wx[i], m->wy[i], m->wz[i]};
-            double mo[3] = {m->mx[i], m->my[i], m->mz[i]};
+            double mo[3] = {m->mx[i], m->my[i], m->mz[i]}, wm[3], wk[3];
             for (int k = 0; k < 3; ++k) {
-                int fixed = m->hubNode[i] || (m->fixMask[i] & (1 << (k + 3)));
-                if (fixed) rr[k] = j * (wn[k] - wo[k]) / dt - mo[k];
-                else damp += dt * c * j * wo[k] * wm[k];
+                wm[k] = 0.5 * (wo[k] + wn[k]);
+                wk[k] = first ? wo[k] : wm[k];
             }
-            work += dt * wsDot3(rr, wm);
+            ke += 0.5 * j * wsDot3(wk, wk);
+            work += dw * (w->mex[i] * wm[0] + w->mey[i] * wm[1] + w->mez[i] * wm[2]);
+            double rr[3] = {0, 0, 0};
+            for (int k = 0; k < 3; ++k) {
+                double g = j * (wn[k] - wo[k]) / dtv - mo[k];
+                int fixed = m->hubNode[i] || (m->fixMask[i] & (1 << (k + 3)));
+                if (fixed) rr[k] = g;
+                else damp -= dw * g * wm[k];
+            }
+            work += dw * wsDot3(rr, wm);
             if (m->hubNode[i]) hubT += rr[1];
         }
         if (m->hubNode[i]) {
@@ -330,21 +342,30 @@ static void energies(wsModel *m, wsWork *w, double dt, double c)
     if (m->hub.present) {
         /* the hub's own mass and inertia */
         wsHub *h = &m->hub;
-        double vm[3], a[3], wm = 0.5 * (w->hubWo + h->w), alpha = (h->w - w->hubWo) / dt;
+        double vm[3], vk[3], a[3], wm = 0.5 * (w->hubWo + h->w), alpha = (h->w - w->hubWo) / dtv;
         for (int k = 0; k < 3; ++k) {
             vm[k] = 0.5 * (w->hubVo[k] + h->v[k]);
-            a[k] = (h->v[k] - w->hubVo[k]) / dt;
+            vk[k] = first ? w->hubVo[k] : vm[k];
+            a[k] = (h->v[k] - w->hubVo[k]) / dtv;
         }
-        ke += 0.5 * h->mass * wsDot3(vm, vm) + 0.5 * h->inertia * wm * wm;
-        work += dt * (h->mass * wsDot3(a, vm) + h->inertia * alpha * wm);
+        double wk = first ? w->hubWo : wm;
+        ke += 0.5 * h->mass * wsDot3(vk, vk) + 0.5 * h->inertia * wk * wk;
+        work += dw * (h->mass * wsDot3(a, vm) + h->inertia * alpha * wm);
         h->fx = hubF[0] + h->mass * a[0];
         h->fy = hubF[1] + h->mass * a[1];
         h->torque = hubT + h->inertia * alpha;
     }
     m->ke = ke;
-    m->work += work;
-    m->workAbs += wabs;
-    m->dampE += damp;
+    /* the first step's increments (t = 0 to dt/2) are booked after row t = 0 */
+    if (first) {
+        m->pendingWork = work;
+        m->pendingDamp = damp;
+        m->pendingAbs = wabs;
+    } else {
+        m->work += work;
+        m->dampE += damp;
+        m->workAbs += wabs;
+    }
 }
 
 static void positions(wsModel *m, double dt)
@@ -370,6 +391,8 @@ static void positions(wsModel *m, double dt)
 wsStatus wsModel_Step(wsModel *m, wsWork *w, int advance)
 {
     double dt = m->dt, t = m->t;
+    int first = m->steps == 0;
+    double dtv = first ? 0.5 * dt : dt;
     int phase = wsModel_Phase(m, t);
     double c = phase == 0 ? m->control.damping : m->control.driveDamping;
     double lf = wsModel_LoadFactor(m, t);
@@ -382,18 +405,18 @@ wsStatus wsModel_Step(wsModel *m, wsWork *w, int advance)
     wsHub_Deflections(m, &m->lateral, &m->torsional);
     double t1 = wsWallClock();
     externalForces(m, w, t);
-    velocities(m, w, dt, c);
+    velocities(m, w, dtv, c);
     double t2 = wsWallClock();
     for (int k = 0; k < 3; ++k) w->hubVo[k] = m->hub.v[k];
     w->hubWo = m->hub.w;
-    boundaryConditions(m, t, dt, lf, c);
+    boundaryConditions(m, t, dt, dtv, lf, c);
     double t3 = wsWallClock();
     m->hub.fz = 0.0;
     if (m->hub.present) {
         const wsSet *set = &m->mesh.sets[m->hub.set];
         for (int q = 0; q < set->n; ++q) m->hub.fz += m->fiz[set->idx[q]];
     }
-    energies(m, w, dt, c);
+    energies(m, w, dtv, first);
     m->ce = m->contact.elasticEnergy;
     m->fricE = m->contact.frictionDissipated;
     if (advance) positions(m, dt);

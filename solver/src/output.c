@@ -83,13 +83,13 @@ wsStatus wsOutput_Open(wsOutputFiles *o, const wsModel *m, const char *dir, wsEr
     }
     fprintf(o->history, "time,phase,contact_area,lateral_deflection,torsional_deflection,hub_x,hub_y,hub_z,"
                         "hub_fx,hub_fy,hub_fz,hub_torque,kinetic_energy,internal_energy,contact_energy,"
-                        "friction_energy,external_work\n");
+                        "friction_energy,external_work,damping_energy\n");
     o->extra = openTmp(o, "history_extra.csv", "w");
     if (!o->extra) {
         wsError_Set(err, dir, 0, "cannot write history_extra.csv: %s", strerror(errno));
         return ws_errIO;
     }
-    fprintf(o->extra, "time,damping_energy,contact_fx,contact_fy,contact_fz\n");
+    fprintf(o->extra, "time,contact_fx,contact_fy,contact_fz\n");
     if (m->output.strains) {
         o->strains = openTmp(o, "strains.bin", "wb");
         if (!o->strains) {
@@ -121,13 +121,12 @@ wsStatus wsOutput_Open(wsOutputFiles *o, const wsModel *m, const char *dir, wsEr
 void wsOutput_History(wsOutputFiles *o, const wsModel *m)
 {
     const wsHub *h = &m->hub;
-    fprintf(o->history, "%.10g,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+    fprintf(o->history, "%.10g,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
             m->t, wsModel_Phase(m, m->t), m->contact.areaInContact, m->lateral, m->torsional,
             m->hubPosN[0], m->hubPosN[1], m->hubPosN[2], h->present ? h->fx : 0.0, h->present ? h->fy : 0.0,
             h->present ? h->fz : 0.0, h->present ? h->torque : 0.0, m->ke, m->ie, m->ce, m->fricE,
-            m->work);
-    fprintf(o->extra, "%.10g,%.10g,%.10g,%.10g,%.10g\n", m->t, m->dampE, m->contact.force[0], m->contact.force[1],
-            m->contact.force[2]);
+            m->work, m->dampE);
+    fprintf(o->extra, "%.10g,%.10g,%.10g,%.10g\n", m->t, m->contact.force[0], m->contact.force[1], m->contact.force[2]);
     if (o->watch) {
         const wsSet *s = &m->mesh.sets[m->output.watchSet];
         double u[3] = {0, 0, 0}, r[3] = {0, 0, 0}, f[3] = {0, 0, 0};

@@ -168,6 +168,11 @@ wsStatus wsModel_Run(wsModel *m, const wsRunDef *def, wsError *err)
                 ++nextFrame;
             }
         }
+        if (n == 0) {
+            m->work += m->pendingWork;
+            m->dampE += m->pendingDamp;
+            m->workAbs += m->pendingAbs;
+        }
         m->prof.output += wsWallClock() - to;
         if (def->progress && wsWallClock() - lastProgress >= 1.0) {
             lastProgress = wsWallClock();
