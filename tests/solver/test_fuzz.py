@@ -19,8 +19,9 @@ import numpy as np
 import pytest
 
 from conftest import Mesh, box_mesh, cpu_count, isotropic, orthotropic
+from wheel_model import scenario_deck, wheel_mesh
 
-N_CASES = 520
+N_CASES = 1000
 TIMEOUT = 30.0
 SANITIZER = re.compile(r"AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer|runtime error:|SUMMARY: ")
 
@@ -62,6 +63,17 @@ def _shell_beam_case():
     return mesh, body
 
 
+def _wheel_case():
+    """A tiny wheel through the obstacle scenario (the campaign's deck shape)."""
+    wheel = wheel_mesh(n_radial=1, n_circ=12, n_axial=1)
+    deck = scenario_deck("obstacle", mesh_file="mesh.inp", settle_time=0.002, real_drive_time=0.004,
+                         real_ramp=0.001, dt=1e-4, step_x=0.2, extra_output=", STRAINS=YES, FRAMES=2")
+    body = "\n".join(line for line in deck.splitlines() if not line.upper().startswith("*INCLUDE"))
+    mesh = Mesh(wheel.mesh.points, [(c.type, c.data) for c in wheel.mesh.cells],
+                dict(wheel.mesh.cell_sets), dict(wheel.mesh.point_sets))
+    return mesh, body
+
+
 NUMBER = re.compile(r"(?<![A-Za-z_])[-+]?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?")
 REPLACEMENTS = ["1e308", "-1e308", "1e-308", "-1", "0", "nan", "inf", "-inf", "1e", "1..2", "0x10",
                 "99999999999", "-0", "2147483648", "", " ", "1,2", "3.4e38", "1e-30"]
@@ -75,7 +87,7 @@ def _mutate(text, rng):
     """Apply 1-3 random mutations to a file's text."""
     lines = text.split("\n")
     for _ in range(rng.integers(1, 4)):
-        kind = rng.integers(0, 11)
+        kind = rng.integers(0, 12)
         k = int(rng.integers(0, max(1, len(lines))))
         if kind == 0 and len(lines) > 1:
             del lines[k]
@@ -101,6 +113,14 @@ def _mutate(text, rng):
             lines.insert(k, str(rng.choice(KEYWORDS)))
         elif kind == 9:
             lines.insert(k, "1," * int(rng.integers(1, 20000)))
+        elif kind == 10 and lines:
+            # Copy a number from another line into this one: degenerate elements (repeated
+            # nodes), labels pointing elsewhere, coordinates that collapse an element.
+            donor = [m.group(0) for m in NUMBER.finditer(lines[int(rng.integers(0, len(lines)))])]
+            matches = list(NUMBER.finditer(lines[k]))
+            if donor and matches:
+                m = matches[int(rng.integers(0, len(matches)))]
+                lines[k] = lines[k][: m.start()] + str(rng.choice(donor)) + lines[k][m.end():]
         else:
             junk = bytes(rng.integers(0, 256, size=int(rng.integers(1, 64)), dtype=np.uint8)).decode("latin-1")
             lines.insert(k, junk)
@@ -156,7 +176,7 @@ def _problem(returncode, stderr):
 
 def test_fuzzed_decks_fail_cleanly(wheelsim_asan, tmp_path):
     rng = np.random.default_rng(20261212)
-    bases = [_solid_case(), _shell_beam_case()]
+    bases = [_solid_case(), _shell_beam_case(), _wheel_case()]
     folders = [_prepare(tmp_path, i, rng, bases) for i in range(N_CASES)]
     # Both base decks must be valid, so the mutations start from runs that succeed.
     for i, (mesh, body) in enumerate(bases):
