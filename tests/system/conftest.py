@@ -5,8 +5,7 @@ import pytest
 from lunarwheel.system.optimise import solve_all
 from lunarwheel.system.parameters import model_parameters
 
-FAST_BUDGET = {"slsqp_starts": 3, "ga_population": 10, "ga_generations": 5,
-               "nsga_population": 12, "nsga_generations": 5, "seed": 1}
+from system_budget import FAST_BUDGET
 
 
 @pytest.fixture(scope="session")

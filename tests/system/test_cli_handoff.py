@@ -13,7 +13,7 @@ from lunarwheel.system.optimise import nsga_front
 from lunarwheel.system.problems import make_problem
 from lunarwheel.system.readings import get_reading
 
-from conftest import FAST_BUDGET
+from system_budget import FAST_BUDGET
 
 
 def test_targets_are_the_coupling_models(optima, fast_params):
