@@ -5,8 +5,9 @@ f_1 wheel with the stiffness given; in Table 4-8 "min f_7 yields the same soluti
 min f_8, min f_10 and min f_12" (section 4.3.2), so those rows are the f_7 row.
 """
 
-import numpy as np
 import pandas as pd
+
+__all__ = ["TABLE_4_7", "TABLE_4_8", "comparison", "error"]
 
 KN = 1e3
 DAY = 86400.0
@@ -69,5 +70,3 @@ def error(optima, table, reading, objective, column):
     thesis = table[table["objective"] == objective]
     return float(ours[column].iloc[0]) / float(thesis[column].iloc[0]) - 1.0
 
-
-__all__ = ["TABLE_4_7", "TABLE_4_8", "comparison", "error", "np"]

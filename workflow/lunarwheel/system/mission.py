@@ -35,6 +35,7 @@ __all__ = [
     "DESIGN_KEYS",
     "PROSPECTING_METRICS",
     "BERM_METRICS",
+    "wheel_efficiency",
     "drive_power",
     "turning_power",
     "hub_constraint",
@@ -58,8 +59,21 @@ def _wheel(design, W_w, params, reading):
     )
 
 
-def _efficiency(design, wheel, F_wheel, v, params, reading, R_L=0.0):
-    """Output over input power of one wheel pushing ``F_wheel`` (N) at ``v`` (m/s).
+def wheel_efficiency(design, wheel, F_wheel, v, params, reading, R_L=0.0):
+    """Output over input power of one wheel pushing ``F_wheel`` (N) at ``v`` (m/s) (-).
+
+    Parameters
+    ----------
+    design : dict
+        Wheel design (SI).
+    wheel : dict
+        :func:`terramechanics.wheel_on_soil` output at the wheel's load.
+    F_wheel : float
+        Forward resistance the wheel overcomes (N); sets the torque T_w = F D_w/2 (eq 4.20).
+    v : float
+        Forward speed (m/s).
+    R_L : float
+        Lateral resistance (N) for the lateral deflection loss of eq 4.31 (turning only).
 
     ``reconstructed``: ``(1-s)(1 - 2 delta/D_w) - (E_T + E_L)/(T_w omega)``, eqs 4.19-4.22
     and 4.30-4.31 with the rolling radius and slip combined (see
@@ -98,7 +112,7 @@ def drive_power(design, weight, slope, v, params, reading, extra_force=0.0):
     eta = 1.0
     divide = reading.drive_power == "efficiency" and (slope > 0.0 or extra_force > 0.0)
     if divide:
-        eta = _efficiency(design, wheel, force / N, v, params, reading)
+        eta = wheel_efficiency(design, wheel, force / N, v, params, reading)
         power = power / eta
     return power, wheel, eta
 
@@ -123,7 +137,7 @@ def turning_power(design, weight, params, reading):
     M_st = steering.steering_moment(rov["mu_s"], weight, rov["L"])
     R_st = steering.steering_resistance(rov["mu_s"], 1.0 / N, weight, rov["L"], rov["B"], N)
     R_L = steering.lateral_resistance(rov["mu_s"], 1.0 / N, weight)
-    eta_st = _efficiency(design, wheel, wheel["R_w"] + R_st, rov["v"], params, reading, R_L=R_L)
+    eta_st = wheel_efficiency(design, wheel, wheel["R_w"] + R_st, rov["v"], params, reading, R_L=R_L)
     power = M_st * rov["yaw_rate"]
     if reading.drive_power == "efficiency":
         power = power / eta_st
@@ -176,7 +190,7 @@ def _rover_metrics(design, params, reading):
     """Rover metrics z_1..z_5 on level ground at the nominal wheel load."""
     rov = params["rover"]
     wheel = _wheel(design, rov["W_w"], params, reading)
-    eta_d = _efficiency(design, wheel, wheel["R_w"], rov["v"], params, reading)
+    eta_d = wheel_efficiency(design, wheel, wheel["R_w"], rov["v"], params, reading)
     _, C_st, eta_st = turning_power(design, rov["weight"], params, reading)
     return {
         "C_DP": wheel["C_DP"], "C_r": wheel["C_r"], "eta_d": eta_d, "C_st": C_st,

@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from . import mission, ride, steering, terramechanics
+from . import mission, ride, terramechanics
 from .readings import get_reading
 
 __all__ = [
@@ -103,7 +103,7 @@ def rover_sweep_point(design, params, v, reading=None):
         design["D_w"], design["b_w"], design["K_V"], rov["W_w"], params["soil"], rov["s"],
         thrust=reading.thrust,
     )
-    eta_d = mission._efficiency(design, wheel, wheel["R_w"], v, local, reading)
+    eta_d = mission.wheel_efficiency(design, wheel, wheel["R_w"], v, local, reading)
     _, C_st, eta_st = mission.turning_power(design, rov["weight"], local, reading)
     return {"C_r": wheel["C_r"], "C_DP": wheel["C_DP"], "eta_d": eta_d, "C_st": C_st,
             "eta_st": eta_st, "sinkage": wheel["z0"]}
