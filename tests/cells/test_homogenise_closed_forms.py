@@ -150,3 +150,23 @@ def test_bad_input_is_named():
         get_material("steel")
     with pytest.raises(ValueError, match="h \\+ l sin"):
         lt.hexagonal(0.01, 0.004, np.radians(-40.0), 1e-4, 5e-3)
+
+
+def test_hexagonal_vertical_wall_force_matches_buckling_limit_of_b1():
+    """Under sigma_z the vertical walls carry P = 2 sigma l cos(theta) b (Gibson-Ashby 4.28).
+
+    So the frame's Euler check of the vertical wall with effective length h / n reproduces
+    the B.1 buckling stress n^2 pi^2 E t^3 / (24 l h^2 cos(theta)).
+    """
+    l, h, theta, t, b = 0.01, 0.012, np.radians(25.0), 2e-4, 5e-3
+    lat = lt.hexagonal(l, h, theta, t, b)
+    hom = homogenise(lat, E, NU)
+    sigma = -1e3
+    strain = np.linalg.solve(hom.C, [0.0, sigma, 0.0])
+    axial = np.tensordot(strain, hom.end_forces, axes=1)[:, 6]
+    vertical = [i for i, n in enumerate(lat.names) if n.startswith("vertical")]
+    np.testing.assert_allclose(axial[vertical], 2 * sigma * l * np.cos(theta) * b, rtol=2e-3)
+    n = 0.69
+    P_cr = np.pi**2 * E * (b * t**3 / 12) / (h / n) ** 2
+    sigma_cr = P_cr / (2 * l * np.cos(theta) * b)
+    assert hexagonal.buckling_stress(t, l, h, theta, E, n) == pytest.approx(sigma_cr, rel=1e-12)

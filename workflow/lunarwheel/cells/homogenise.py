@@ -63,7 +63,7 @@ class Homogenised:
     volume: float
 
 
-def rotation_matrices(vectors, planar=False):
+def rotation_matrices(vectors):
     """Local strut axes: rows e1 (along the strut), e2, e3, shape (n, 3, 3).
 
     e2 is the global y axis made normal to the strut (the honeycomb wall depth direction,

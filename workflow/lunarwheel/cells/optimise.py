@@ -60,7 +60,13 @@ class Bounds:
 
 @dataclass
 class FitResult:
-    """Best cell found for one trade-off, family and material."""
+    """Best cell found for one trade-off, family and material.
+
+    ``params`` in m and rad; ``properties`` in Pa and -; ``errors`` relative (-) for the
+    fitted properties; ``e_s`` their mean square; ``feasibility`` the check against every
+    strain state (None without states); ``history`` the cutting-plane rounds
+    ``(round, yield utilisation, buckling utilisation, states seen by the optimiser)``.
+    """
 
     cell: str
     material: str
@@ -73,14 +79,14 @@ class FitResult:
     rho_rel: float
     feasibility: object = None
     slenderness: float = np.nan
+    slenderness_ok: bool = True
     n_evaluations: int = 0
     history: list = field(default_factory=list)
 
     @property
     def feasible(self):
+        """Slender enough and no strut failing (True when no strain state was given)."""
         return bool(self.slenderness_ok and (self.feasibility is None or self.feasibility.feasible))
-
-    slenderness_ok: bool = True
 
 
 def relative_errors(properties, target, names):
@@ -171,15 +177,16 @@ class _Problem:
         return np.array(g)
 
     def _geometry(self, x):
-        if self.ct.lattice.__name__ == "<lambda>" and self.ct.angle_range != (0.0, 0.0):
-            names = [n for n, _ in self.ct.params]
+        names = [n for n, _ in self.ct.params]
+        if "theta_cell" in names:
             l, h, th = x[names.index("L_cell")], x[names.index("H_cell")], x[names.index("theta_cell")]
             # The re-entrant cell closes up as h + l sin(theta) -> 0; keep a tenth of h.
             return [(h + l * np.sin(th)) / h - 0.1]
         return []
 
     def n_constraints(self):
-        return 1 + (2 if self.states is not None else 0) + (1 if self.ct.angle_range != (0.0, 0.0) else 0)
+        has_angle = any(kind == "angle" for _, kind in self.ct.params)
+        return 1 + (2 if self.states is not None else 0) + (1 if has_angle else 0)
 
     def violation(self, r):
         if not r["ok"]:
