@@ -106,3 +106,12 @@ def test_representative_states_follow_the_compliance():
     np.testing.assert_allclose(np.unique(np.abs(states[:, 5])), [0.0, 0.3 * p / 2e5])
     with pytest.raises(ValueError, match="representative strain"):
         representative_states(target, contact_area=0.0)
+
+
+def test_out_of_plane_strain_loads_honeycomb_walls():
+    """A strain along the wall depth stretches every honeycomb wall: sigma = E eps_22."""
+    lat = lt.hexagonal(0.01, 0.01, np.radians(30.0), 3e-4, 5e-3)
+    tab = strut_tables(lat, homogenise(lat, STEEL.E, STEEL.nu), STEEL)
+    eps = 1.2 * STEEL.sigma_y / STEEL.E
+    result = check(tab, np.array([[0, eps, 0, 0, 0, 0]]))
+    assert result.yield_utilisation == pytest.approx(1.2, rel=1e-9)

@@ -15,6 +15,11 @@ states at once (numpy over states x struts), at both ends of every strut:
 
 Bending moments vary linearly along a strut without span load, so the end values are the
 maxima. Timoshenko shear stresses are not included.
+
+Planar cells (honeycombs in the x-z plane, walls extruded along y) respond in-plane only; the
+out-of-plane strains load the walls directly, which is added conservatively to every wall:
+the normal stress ``E |eps_22|`` (the wall stretched along its depth) and the shear stress
+``G sqrt(gamma_12^2 + gamma_23^2)`` (the walls sheared in their own plane, Gibson-Ashby 4.4).
 """
 
 from __future__ import annotations
@@ -50,6 +55,7 @@ class StrutTables:
     P_cr: np.ndarray
     sigma_y: float
     names: tuple
+    out_of_plane: tuple = None
 
 
 @dataclass
@@ -110,16 +116,17 @@ def strut_tables(lattice, homogenised, material, buckling_length_factor=1.0):
     P_cr = np.pi**2 * material.E * np.minimum(sec["I2"], sec["I3"]) / (buckling_length_factor * L) ** 2
     return StrutTables(N=f[:, :, 6], T=f[:, :, 9], M2a=f[:, :, 4], M3a=f[:, :, 5], M2b=f[:, :, 10], M3b=f[:, :, 11],
                        A=sec["A"], W2=sec["W2"], W3=sec["W3"], Wt=sec["Wt"], round=bool(sec["round"]),
-                       P_cr=P_cr, sigma_y=material.sigma_y, names=tuple(lattice.names))
+                       P_cr=P_cr, sigma_y=material.sigma_y, names=tuple(lattice.names),
+                       out_of_plane=(material.E, material.G) if lattice.planar else None)
 
 
-def _end_stress(tab, N, T, M2, M3):
+def _end_stress(tab, N, T, M2, M3, sigma_extra=0.0, tau_extra=0.0):
     if tab.round:
         sigma = np.abs(N) / tab.A + np.hypot(M2, M3) / tab.W2
     else:
         sigma = np.abs(N) / tab.A + np.abs(M2) / tab.W2 + np.abs(M3) / tab.W3
-    tau = np.abs(T) / tab.Wt
-    return np.sqrt(sigma**2 + 3.0 * tau**2)
+    tau = np.abs(T) / tab.Wt + tau_extra
+    return np.sqrt((sigma + sigma_extra) ** 2 + 3.0 * tau**2)
 
 
 def check(tables, states, yield_safety=1.0, buckling_safety=1.0, chunk_states=65536):
@@ -150,8 +157,12 @@ def check(tables, states, yield_safety=1.0, buckling_safety=1.0, chunk_states=65
         n += len(e)
         N = e @ tables.N
         T = e @ tables.T
-        sy = np.maximum(_end_stress(tables, N, T, e @ tables.M2a, e @ tables.M3a),
-                        _end_stress(tables, N, T, e @ tables.M2b, e @ tables.M3b))
+        extra = {}
+        if tables.out_of_plane is not None:
+            E, G = tables.out_of_plane
+            extra = {"sigma_extra": E * np.abs(e[:, 1:2]), "tau_extra": G * np.hypot(e[:, 3:4], e[:, 4:5])}
+        sy = np.maximum(_end_stress(tables, N, T, e @ tables.M2a, e @ tables.M3a, **extra),
+                        _end_stress(tables, N, T, e @ tables.M2b, e @ tables.M3b, **extra))
         uy = yield_safety * sy / tables.sigma_y
         ub = buckling_safety * np.maximum(-N, 0.0) / tables.P_cr
         for key, u in (("y", uy), ("b", ub)):
