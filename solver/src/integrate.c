@@ -388,7 +388,14 @@ static void positions(wsModel *m, double dt)
     wsHub_Place(m);
 }
 
-wsStatus wsModel_Step(wsModel *m, wsWork *w, int advance)
+void wsModel_Move(wsModel *m)
+{
+    double t0 = wsWallClock();
+    positions(m, m->dt);
+    m->prof.update += wsWallClock() - t0;
+}
+
+wsStatus wsModel_Step(wsModel *m, wsWork *w)
 {
     double dt = m->dt, t = m->t;
     int first = m->steps == 0;
@@ -419,7 +426,6 @@ wsStatus wsModel_Step(wsModel *m, wsWork *w, int advance)
     energies(m, w, dtv, first);
     m->ce = m->contact.elasticEnergy;
     m->fricE = m->contact.frictionDissipated;
-    if (advance) positions(m, dt);
     double t4 = wsWallClock();
     m->prof.contact += t1 - t0;
     m->prof.accel += t2 - t1;

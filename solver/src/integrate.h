@@ -7,10 +7,12 @@ typedef struct wsWork wsWork; /* scratch arrays of the step */
 
 wsWork *wsCreateWork(const wsModel *m);
 void wsDestroyWork(wsWork *w);
-/* One step from t^n: forces at x^n, velocities to n+1/2, positions to n+1
- * (positions kept when !advance: the last step only measures).
- * Returns ws_ok or ws_errRun with m->failReason set. */
-wsStatus wsModel_Step(wsModel *m, wsWork *w, int advance);
+/* First part of a step from t^n: forces at x^n, velocities to n+1/2,
+ * energies and measures at t^n. Returns ws_ok or ws_errRun with
+ * m->failReason set. */
+wsStatus wsModel_Step(wsModel *m, wsWork *w);
+/* Second part: positions and rotations to n+1 (after the outputs at t^n). */
+void wsModel_Move(wsModel *m);
 /* Internal forces only (for the end-of-run state). */
 wsStatus wsModel_InternalForces(wsModel *m, wsWork *w);
 /* Current phase (0 settle, 1 drive) and settle load factor at time t. */

@@ -141,7 +141,7 @@ wsStatus wsModel_Run(wsModel *m, const wsRunDef *def, wsError *err)
     for (long n = 0; n <= N && !failed; ++n) {
         m->t = (double)n * m->dt;
         m->steps = n;
-        wsStatus st = wsModel_Step(m, w, n < N);
+        wsStatus st = wsModel_Step(m, w);
         if (st) {
             failed = 1;
             break;
@@ -180,6 +180,7 @@ wsStatus wsModel_Run(wsModel *m, const wsRunDef *def, wsError *err)
                     m->contact.areaInContact);
         }
         m->steps = n;
+        if (n < N) wsModel_Move(m);
     }
     if (failed) {
         /* history of what was reached */
