@@ -82,7 +82,9 @@ class Problem:
         out = dict(self.fixed)
         for key, ui in zip(self.free, u):
             low, high = self.params["bounds"][key]
-            if key in _LOG_KEYS:
+            if ui in (0.0, 1.0):
+                out[key] = float(high if ui == 1.0 else low)  # bounds exactly, no round-off
+            elif key in _LOG_KEYS:
                 out[key] = float(np.exp(np.log(low) + ui * (np.log(high) - np.log(low))))
             else:
                 out[key] = float(low + ui * (high - low))
