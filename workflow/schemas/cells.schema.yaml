@@ -26,7 +26,7 @@ properties:
              hexagonal_frame]
     minItems: 1
     uniqueItems: true
-    default: [cubic, bcc, fcc, cuboctahedron, hexagonal, ortho_cubic, ortho_fcc, ortho_diamond, hexagonal_frame]
+    default: [cubic, bcc, fcc, cuboctahedron, hexagonal, ortho_fcc, ortho_diamond, hexagonal_frame]
   materials:
     type: array
     description: Base materials of the struts (-), keys of lunarwheel.cells.materials.MATERIALS.

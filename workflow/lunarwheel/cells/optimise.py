@@ -287,7 +287,7 @@ def fit_cell(cell, material, target, states=None, full_states=None, fit=None, bo
         # says how far the family is from the target and by how much its struts fail.
         problem.states = None
         problem.cache.clear()
-        best = _run(problem, starts, maxiter)
+        best = _run(problem, [best["z"], starts[0]], maxiter)
         problem.states = reduced
         problem.cache.clear()
         best = dict(problem.evaluate(best["z"]), z=best["z"])
