@@ -69,6 +69,10 @@ def test_contact_force_equals_weight(case, hub_load):
     # At rest: the contact area is the whole bottom face and the motion has died out.
     assert history["contact_area"].iloc[-1] == pytest.approx(0.01, rel=1e-6)
     assert history["kinetic_energy"].iloc[-1] < 1e-6 * weight * 0.05
+    # The solver's own total of the ground force (history_extra.csv) is the weight too.
+    extra = pd.read_csv(run.outdir / "history_extra.csv")
+    assert abs(extra["contact_fz"].iloc[-1] / weight - 1) < 0.005, (extra["contact_fz"].iloc[-1], weight)
+    assert abs(extra["contact_fx"].iloc[-1]) < 1e-6 * weight and abs(extra["contact_fy"].iloc[-1]) < 1e-6 * weight
 
 
 @pytest.mark.parametrize("mu", [0.1, 0.3])
@@ -100,7 +104,11 @@ def test_sliding_block_decelerates_at_mu_g(case, mu):
     assert dissipated == pytest.approx(mu * mass * G * x[-1], rel=0.02)
 
 
-def test_hertz_line_contact_half_width(case):
+@pytest.mark.parametrize("penalty", [1e10, 1e11, None], ids=["stiff-penalty", "very-stiff-penalty", "default-penalty"])
+def test_hertz_line_contact_half_width(case, penalty):
+    """With a stiff penalty (penetration ~3e-3 of the 2 mm approach; 1e11: ten times stiffer,
+    which the stable step and mass scaling must absorb) the algorithm itself is checked; with
+    the default penalty, the policy the campaign relies on for its contact-area objective."""
     radius, width, e, rho = 0.1, 0.02, 1.0e6, 1000.0
     b_target = 0.12 * radius
     per_length = np.pi * e * b_target**2 / (4 * radius)  # P from b = sqrt(4 P R / (pi E))
@@ -111,7 +119,7 @@ def test_hertz_line_contact_half_width(case):
         isotropic("M", e, 0.0, rho)
         + "*SOLID SECTION, ELSET=WHEEL, MATERIAL=M\n"
         + f"*HUB, NSET=HUB, MASS=0.05, LOAD={load:.17g}, OMEGA=0.0, VX=0.0, VY=0.0, RAMP=0.01\n"
-        + "*GROUND, Z=0.0, MU=0.0\n*CONTACT, NSET=TREAD\n"
+        + "*GROUND, Z=0.0, MU=0.0" + (f", PENALTY={penalty:.17g}" if penalty else "") + "\n*CONTACT, NSET=TREAD\n"
         + "*CONTROL, SETTLE_TIME=0.6, DRIVE_TIME=0.0, DAMPING=100.0, DT=1e-4\n"
         + "*OUTPUT, HISTORY_DT=0.006\n"
     )

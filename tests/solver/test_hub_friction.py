@@ -18,8 +18,9 @@ them), and lateral and torsional deflections below 1e-6 (m, rad) for a wheel thi
 A faceted (meshed) rigid wheel rolled through an angle phi has its contact node phi off the
 bottom, and the normal load then adds a moment W R sin(phi) that is geometry, not friction.
 So the rates are scaled down (same slip direction as the Table 6-1 maneuver, omega R / v_y =
-0.295) until the wheel turns by < 1e-3 rad during the drive: that moment stays < 0.5 % of the
-friction moment.
+0.295) until the wheel turns by < 2e-3 rad during the drive: that moment stays < 1 % of the
+friction moment. Steady sliding also means the wheel stays on the ground: the vertical hub
+force stays within 10 % of W over the averaging window.
 """
 
 import numpy as np
@@ -33,12 +34,12 @@ W, MU = 490.5, 0.3
 
 @pytest.mark.parametrize(
     "omega, vx, vy",
-    [(0.0029, 0.0, 0.003), (0.0, 0.003, 0.0), (0.008, 0.0, 0.0)],
+    [(0.0029, 0.0, 0.003), (0.0, 0.003, 0.0), (0.005, 0.0, 0.0)],
     ids=["maneuver-direction", "locked-skid", "spin-in-place"],
 )
 def test_rigid_wheel_drive_forces(case, omega, vx, vy):
     wheel = wheel_mesh(n_radial=1, n_circ=36, n_axial=2)
-    ramp, drive = 0.02, 0.12
+    ramp, drive = 0.02, 0.3
     body = "\n".join([
         isotropic("STEEL", 2.0e11, 0.3, 7800.0),
         "*SOLID SECTION, ELSET=WHEEL, MATERIAL=STEEL",
@@ -68,5 +69,7 @@ def test_rigid_wheel_drive_forces(case, omega, vx, vy):
         assert abs(got - value) < 0.02 * reference, f"{key} = {got:.4f}, Coulomb resultant {value:.4f}"
     assert summary["max_lateral_deflection"] < 1e-6
     assert summary["max_torsional_deflection"] < 1e-6
-    # Mean normal load: the hub carries W at the axle (quasi-steady drive).
+    # Mean normal load: the hub carries W at the axle (quasi-steady drive), steadily.
     assert late["hub_fz"].mean() == pytest.approx(W, rel=0.02)
+    swing = (late["hub_fz"] - W).abs().max() / W
+    assert swing < 0.1, f"wheel hops while sliding: hub_fz {late['hub_fz'].min():.0f}..{late['hub_fz'].max():.0f} N"
