@@ -150,7 +150,7 @@ static void localDisplacement(const double x[24], const double Xr[24], const dou
 }
 
 int wsHex8_Force(const double x[24], const double Xr[24], const double dN[24],
-                 const double K[576], double f[24], double R[9], double *energy)
+                 const float K[576], double f[24], double R[9], double *energy)
 {
     /* F = sum_a x_a (dN_a/dX)^T at the centre; R from F = R U */
     double F[9] = {0};
@@ -160,15 +160,17 @@ int wsHex8_Force(const double x[24], const double Xr[24], const double dN[24],
     if (wsPolarRotation(F, R) < 0) return 1;
     double u[24], fl[24];
     localDisplacement(x, Xr, R, u);
-    /* f_local = K u ; strain energy u.K.u/2 */
-    double e = 0.0;
-    for (int r = 0; r < 24; ++r) {
-        const double *kr = K + 24 * r;
-        double s = 0.0;
-        for (int c = 0; c < 24; ++c) s += kr[c] * u[c];
-        fl[r] = s;
-        e += s * u[r];
+    /* f_local = K u as a sum of columns (K is symmetric, so row c is column c):
+     * the inner loop runs over independent outputs and vectorises without
+     * reordering any sum; strain energy u.K.u/2 */
+    for (int r = 0; r < 24; ++r) fl[r] = 0.0;
+    for (int c = 0; c < 24; ++c) {
+        const float *kc = K + 24 * c;
+        double uc = u[c];
+        for (int r = 0; r < 24; ++r) fl[r] += (double)kc[r] * uc;
     }
+    double e = 0.0;
+    for (int r = 0; r < 24; ++r) e += fl[r] * u[r];
     *energy = 0.5 * e;
     /* back to the current frame; the element pulls its nodes: -R K u */
     for (int a = 0; a < 8; ++a) {

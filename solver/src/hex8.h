@@ -15,7 +15,7 @@ int wsHex8_Stiffness(const double X[24], const double Cg[36], double K[576], dou
  * internal force), R (corotation), energy (strain energy). Returns 0, or 1 when
  * det F <= 0 at the centre. */
 int wsHex8_Force(const double x[24], const double Xr[24], const double dN[24],
-                 const double K[576], double f[24], double R[9], double *energy);
+                 const float K[576], double f[24], double R[9], double *energy);
 
 /* Small strain at the centre in the corotated frame (global-axes Voigt,
  * engineering shear) from the local displacement of the last force call. */

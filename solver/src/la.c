@@ -4,14 +4,15 @@
 
 int wsPolarRotation(const double f[9], double r[9])
 {
-    double x[9], xi[9];
+    double x[9], xi[9] = {0};
     memcpy(x, f, sizeof x);
     if (!(wsDet3(x) > 0.0)) return -1;
     for (int it = 1; it <= 40; ++it) {
         double d = wsInv3(x, xi);
         if (!(d > 0.0)) return -1;
-        /* scaled Newton: X <- (g X + X^-T / g) / 2 with g = det^-1/3 */
-        double g = (it <= 6) ? cbrt(1.0 / d) : 1.0;
+        /* Newton X <- (X + X^-T) / 2, scaled by g = det^-1/3 only while the
+         * volume change is large (near-rigid elements converge in 3-4 steps) */
+        double g = (it <= 6 && fabs(d - 1.0) > 0.05) ? cbrt(1.0 / d) : 1.0;
         double diff = 0.0;
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j) {
@@ -20,7 +21,8 @@ int wsPolarRotation(const double f[9], double r[9])
                 r[3 * i + j] = v;
             }
         memcpy(x, r, sizeof x);
-        if (diff < 1e-14) return it;
+        /* quadratic convergence: the error after this step is about diff^2 */
+        if (diff < 1e-8) return it;
     }
     return 40;
 }

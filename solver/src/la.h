@@ -107,17 +107,28 @@ static inline void wsRotationFromVector(const double th[3], double r[9])
     r[8] = 1.0 - c * (x * x + y * y);
 }
 
-/* Rotation vector of the rotation matrix r (inverse Rodrigues, angle < pi). */
+/* Rotation vector of the rotation matrix r (inverse Rodrigues, angle < pi).
+ * Small angles (the deformational rotations of corotational elements) use
+ * the series of asin(s)/s on the axial vector s = sin(a) n. */
 static inline void wsVectorFromRotation(const double r[9], double th[3])
 {
+    double v[3] = {0.5 * (r[7] - r[5]), 0.5 * (r[2] - r[6]), 0.5 * (r[3] - r[1])};
     double tr = r[0] + r[4] + r[8];
+    double s2 = wsDot3(v, v);
+    if (tr > 2.9 && s2 < 0.01) {
+        /* a < 0.1: asin(s)/s = 1 + s^2/6 + 3 s^4/40 + 5 s^6/112 */
+        double f = 1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0 + s2 * 5.0 / 112.0));
+        th[0] = f * v[0];
+        th[1] = f * v[1];
+        th[2] = f * v[2];
+        return;
+    }
     double c = 0.5 * (tr - 1.0);
     if (c > 1.0) c = 1.0;
     if (c < -1.0) c = -1.0;
     double a = acos(c);
-    double v[3] = {r[7] - r[5], r[2] - r[6], r[3] - r[1]};
-    double f = (a < 1e-4) ? 0.5 * (1.0 + a * a / 6.0) : 0.5 * a / sin(a);
-    if (a > 3.14159) f = 0.5 * a / fmax(sin(a), 1e-12);
+    double sn = sin(a);
+    double f = sn > 1e-12 ? a / sn : 1.0;
     th[0] = f * v[0];
     th[1] = f * v[1];
     th[2] = f * v[2];

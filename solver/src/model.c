@@ -415,7 +415,7 @@ static wsStatus setupHexes(wsModel *m, const wsSection *sec, const int *secOf)
     m->hexElem = wsAlloc((size_t)n, sizeof(int));
     m->hexNode = wsAlloc((size_t)n * 8, sizeof(int));
     m->hexMat = wsAlloc((size_t)n, sizeof(int));
-    m->hexK = wsAlloc((size_t)n * 576, sizeof(double));
+    m->hexK = wsAlloc((size_t)n * 576, sizeof(float));
     m->hexXr = wsAlloc((size_t)n * 24, sizeof(double));
     m->hexDn = wsAlloc((size_t)n * 24, sizeof(double));
     m->hexAxes = wsAlloc((size_t)n * 9, sizeof(double));
@@ -457,16 +457,17 @@ static wsStatus setupHexes(wsModel *m, const wsSection *sec, const int *secOf)
                 A[6 + k] = ea[k];
             }
         }
-        double Cg[36], vol;
+        double Cg[36], vol, K[576];
         wsRotateStiffness(mat->C, A, Cg);
-        if (wsHex8_Stiffness(X, Cg, m->hexK + 576 * h, m->hexDn + 24 * h, &vol))
+        if (wsHex8_Stiffness(X, Cg, K, m->hexDn + 24 * h, &vol))
             return wsLine_Error(&m->deck, &m->deck.lines[me->elemLine[e]], "element %ld has a non-positive Jacobian (node order or shape)", me->elemLabel[e]);
         m->hexMat[h] = s->mat;
         m->hexElem[h] = e;
         m->hexMass[h] = mat->rho * vol;
         double dm[24];
         for (int k = 0; k < 24; ++k) dm[k] = m->hexMass[h] / 8.0;
-        m->hexLam[h] = 1.02 * wsMaxEigenvalue(m->hexK + 576 * h, dm, 24);
+        m->hexLam[h] = 1.02 * wsMaxEigenvalue(K, dm, 24);
+        for (int k = 0; k < 576; ++k) m->hexK[576 * h + k] = (float)K[k];
         m->hexScale[h] = 1.0;
         /* mean edge length: 12 edges of the brick */
         static const int ed[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
@@ -491,7 +492,7 @@ static wsStatus setupShells(wsModel *m, const wsSection *sec, const int *secOf)
     m->shElem = wsAlloc((size_t)n, sizeof(int));
     m->shNode = wsAlloc((size_t)n * 4, sizeof(int));
     m->shMat = wsAlloc((size_t)n, sizeof(int));
-    m->shK = wsAlloc((size_t)n * 576, sizeof(double));
+    m->shK = wsAlloc((size_t)n * 576, sizeof(float));
     m->shXl = wsAlloc((size_t)n * 12, sizeof(double));
     m->shE0 = wsAlloc((size_t)n * 9, sizeof(double));
     m->shThick = wsAlloc((size_t)n, sizeof(double));
@@ -516,8 +517,10 @@ static wsStatus setupShells(wsModel *m, const wsSection *sec, const int *secOf)
             m->hasRot[i] = 1;
         }
         wsShell4Props p;
-        if (wsShell4_Setup(X, mat->E[0], mat->nu[0], s->thickness, mat->rho, m->shK + 576 * k, m->shXl + 12 * k, m->shE0 + 9 * k, &p))
+        double K[576];
+        if (wsShell4_Setup(X, mat->E[0], mat->nu[0], s->thickness, mat->rho, K, m->shXl + 12 * k, m->shE0 + 9 * k, &p))
             return wsLine_Error(&m->deck, &m->deck.lines[me->elemLine[e]], "shell element %ld is degenerate or too warped", me->elemLabel[e]);
+        for (int q = 0; q < 576; ++q) m->shK[576 * k + q] = (float)K[q];
         m->shElem[k] = e;
         m->shMat[k] = s->mat;
         m->shThick[k] = s->thickness;

@@ -92,13 +92,15 @@ struct wsModel {
     int *hexElem;     /* index in mesh elements */
     int *hexNode;     /* 8 per */
     int *hexMat;
-    double *hexK, *hexXr, *hexDn, *hexAxes, *hexR;
+    float *hexK; /* 24x24 per element, single precision halves the memory traffic */
+    double *hexXr, *hexDn, *hexAxes, *hexR;
     double *hexMass, *hexLam, *hexScale, *hexEnergy, *hexLen;
 
     /* shells */
     int nshell;
     int *shElem, *shNode, *shMat;
-    double *shK, *shXl, *shE0, *shThick, *shArea;
+    float *shK;
+    double *shXl, *shE0, *shThick, *shArea;
     double *shMass, *shLam, *shScale, *shEnergy, *shLen;
 
     /* beams */

@@ -238,7 +238,7 @@ double wsShell4_RotaryFactor(double area, double t)
 }
 
 int wsShell4_Force(const double x[12], const double Rn[36], const double Xl[12],
-                   const double E0[9], const double K[576], double f[12], double mo[12],
+                   const double E0[9], const float K[576], double f[12], double mo[12],
                    double *energy)
 {
     /* corotational: frame E from the current nodes, local displacement
@@ -256,14 +256,15 @@ int wsShell4_Force(const double x[12], const double Rn[36], const double Xl[12],
             for (int j = 0; j < 3; ++j) t2[3 * i + j] = t1[3 * i] * E0[3 * j] + t1[3 * i + 1] * E0[3 * j + 1] + t1[3 * i + 2] * E0[3 * j + 2];
         wsVectorFromRotation(t2, d + 6 * a + 3);
     }
-    double e = 0.0;
-    for (int r = 0; r < 24; ++r) {
-        const double *kr = K + 24 * r;
-        double s = 0.0;
-        for (int c = 0; c < 24; ++c) s += kr[c] * d[c];
-        fl[r] = s;
-        e += s * d[r];
+    /* f_local = K d, column by column (K symmetric), vectorisable */
+    for (int r = 0; r < 24; ++r) fl[r] = 0.0;
+    for (int c = 0; c < 24; ++c) {
+        const float *kc = K + 24 * c;
+        double dc = d[c];
+        for (int r = 0; r < 24; ++r) fl[r] += (double)kc[r] * dc;
     }
+    double e = 0.0;
+    for (int r = 0; r < 24; ++r) e += fl[r] * d[r];
     *energy = 0.5 * e;
     for (int a = 0; a < 4; ++a) {
         double g[3];

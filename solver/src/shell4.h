@@ -18,7 +18,7 @@ double wsShell4_RotaryFactor(double area, double t);
 /* Internal force and moment (what the element exerts on its nodes).
  * x: current coordinates; Rn: nodal rotations (4 x 9). Out f (12), mo (12). */
 int wsShell4_Force(const double x[12], const double Rn[36], const double Xl[12],
-                   const double E0[9], const double K[576], double f[12], double mo[12],
+                   const double E0[9], const float K[576], double f[12], double mo[12],
                    double *energy);
 
 #endif
