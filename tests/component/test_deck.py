@@ -1,0 +1,61 @@
+"""Decks: material axes mapping, time compression, step placement, deck text."""
+
+import math
+
+import numpy as np
+import pytest
+
+from lunarwheel.component_config import component_settings
+from lunarwheel.deck import deck_text, obstacle_position, scenario_motion, solver_material_constants
+from lunarwheel.design_space import compliance_matrix, to_physical
+
+
+def _solver_compliance(constants):
+    """Compliance from the solver's 1,2,3 constants (solver/DECK.md convention)."""
+    e1, e2, e3, g12, g23, g31, n12, n23, n31, _ = constants
+    return compliance_matrix({"E_xx": e1, "E_yy": e2, "E_zz": e3, "G_xy": g12, "G_yz": g23, "G_zx": g31,
+                              "nu_xy": n12, "nu_yz": n23, "nu_zx": n31})
+
+
+def test_cylindrical_axes_are_the_design_axes_at_the_contact_patch():
+    settings = component_settings({})
+    material = to_physical(np.array([0.3, 0.1, 0.7, 0.4, 0.5, 0.6, 0.2, 0.55, 0.45, 0.6]), settings["design_space"], 1)
+    constants = solver_material_constants(material, 7804.0, "cylindrical")
+    assert constants[-1] == pytest.approx(material["rho_rel"] * 7804.0)
+    # At the bottom of the wheel: radial (1) = z, circumferential (2) = x, axial (3) = y.
+    # The solver's compliance must be the design's compliance in the order (z, x, y).
+    design = compliance_matrix(material)
+    normal = [2, 0, 1]  # zz, xx, yy
+    shear = [5, 3, 4]   # (zx), (xy), (yz) as the pairs (1,2), (2,3), (3,1)
+    order = normal + shear
+    np.testing.assert_allclose(_solver_compliance(constants), design[np.ix_(order, order)], rtol=1e-14)
+    cartesian = solver_material_constants(material, 7804.0, "cartesian")
+    np.testing.assert_allclose(_solver_compliance(cartesian), design, rtol=1e-14)
+
+
+def test_time_compression_keeps_distance_and_slip():
+    scenario = {"vx": 0.1, "vy": 0.0, "omega": 0.29, "drive_distance": 0.2}
+    for c in (1.0, 10.0):
+        motion = scenario_motion(scenario, {"time_compression": c, "drive_ramp_fraction": 0.2})
+        assert motion["vx"] * motion["drive_time"] == pytest.approx(0.2)
+        assert motion["omega"] / motion["vx"] == pytest.approx(2.9)
+
+
+def test_step_front_face_clears_the_tread():
+    geometry = {"D_w": 0.61, "ground_gap": 0.0}
+    x0 = obstacle_position(geometry, 0.03, 0.01)
+    # The undeformed tread crosses z = h at x = sqrt(R^2 - (R - h)^2).
+    assert x0 == pytest.approx(math.sqrt(0.305**2 - 0.275**2) + 0.01)
+
+
+def test_deck_text_has_every_block():
+    settings = component_settings({"tread_band": {"enabled": True}})
+    physical = to_physical(np.full(10, 0.5), settings["design_space"], 1)
+    info = {"geometry": {"D_w": 0.61, "ground_gap": 0.0005}, "sha256": "ab" * 32}
+    deck = deck_text(settings, physical, "obstacle", "../../mesh/mesh.inp", info, strain_interval=0.01)
+    keywords = [line.split(",")[0] for line in deck.splitlines() if line.startswith("*") and not line.startswith("**")]
+    assert keywords == ["*INCLUDE", "*MATERIAL", "*SOLID SECTION", "*MATERIAL", "*SHELL SECTION", "*HUB",
+                        "*GROUND", "*OBSTACLE", "*CONTACT", "*CONTROL", "*OUTPUT"]
+    assert "STRAINS=YES" in deck and "AXES=CYLINDRICAL" in deck and info["sha256"] in deck
+    maneuver = deck_text(settings, physical, "maneuver", "../../mesh/mesh.inp", info)
+    assert "*OBSTACLE" not in maneuver and "VY=0.3" in maneuver and "STRAINS" not in maneuver
