@@ -93,10 +93,13 @@ def main(argv=None):
         per_second = element_steps / wall
         us = 1e6 * wall / element_steps
         profile = last.get("profile", {})
-        kernel = profile.get("internal_forces") or profile.get("elements") or None
+        # Element work = gather + element kernels + scatter (the solver's profile phases).
+        element_phases = [profile[k] for k in ("gather", "kernel", "scatter") if k in profile]
+        kernel = sum(element_phases) if element_phases else None
         results[scenario] = dict(
             wall_time_s=walls, median_wall_time_s=wall, steps=last["steps"], n_elements=last["n_elements"],
             element_updates_per_s=per_second, us_per_element_step=us, profile=profile,
+            us_per_element_step_elements_only=(1e6 * kernel / element_steps) if kernel else None,
             dt_stable=last["dt_stable"], dt_used=last["dt_used"], added_mass_ratio=last["added_mass_ratio"],
             max_lateral_deflection=last["max_lateral_deflection"], rms_contact_area=last["rms_contact_area"],
             max_torsional_deflection=last["max_torsional_deflection"], energy_error=last["energy_error"],
@@ -107,7 +110,7 @@ def main(argv=None):
               f"steps {last['steps']}; {per_second:.3e} element updates/s; {us:.3f} us/element-step "
               f"({verdict_us}, target < {TARGET_US_PER_ELEMENT_STEP:g})")
         if kernel is not None:
-            print(f"{'':9s} element kernel time {kernel:.3f} s = "
+            print(f"{'':9s} element phases (gather+kernel+scatter) {kernel:.3f} s = "
                   f"{1e6 * kernel / element_steps:.3f} us/element-step")
         if profile:
             print(f"{'':9s} profile (s): " + ", ".join(f"{k} {v:.3f}" for k, v in profile.items()))

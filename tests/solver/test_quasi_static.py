@@ -36,7 +36,8 @@ def _variants(base_dt, base_compression):
     }
 
 
-def _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt, base_compression, settle_time, timeout):
+def _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt, base_compression, settle_time, timeout,
+                 real_drive_time=0.3):
     mesh_file = tmp_path / "wheel.inp"
     wheel.mesh.write(mesh_file, file_format="abaqus")
     variants = _variants(base_dt, base_compression)
@@ -45,7 +46,8 @@ def _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt, base_compression,
         options = dict(variants[name])
         options.pop("penalty", None)
         deck = tmp_path / f"{name}.deck"
-        deck.write_text(scenario_deck(scenario, settle_time=settle_time, penalty=penalty, **options))
+        deck.write_text(scenario_deck(scenario, settle_time=settle_time, penalty=penalty,
+                                      real_drive_time=real_drive_time, real_ramp=0.1, **options))
         return run_ok(wheelsim, deck, outdir=tmp_path / name, timeout=timeout)
 
     baseline = run("baseline")
@@ -69,13 +71,21 @@ def _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt, base_compression,
     assert not bad, f"{scenario}: objectives moved by 5 % or more: {bad} (all: {report}, baseline {base})"
 
 
+# Baseline devices: mass scaling to DT = 1e-5 s (added mass ~1/3 of the wheel's on the coarse
+# mesh, whose stable step is 8.4e-6 s), the drive run at half the Table 6-1 rates over twice
+# the time (compression 0.5; the 0.1 s real ramp becomes 0.2 s), the default penalty; 0.2 s
+# of settling, 0.5 s of (real) drive. Faster drives (compression >= 1), DT >= 2e-5, or a
+# shorter settle/drive move max lateral and max torsional deflection by 10-35 % on this
+# wheel: transients dominate the maxima.
 def test_coarse_wheel_maneuver_is_quasi_static(wheelsim, tmp_path):
     wheel = wheel_mesh(n_radial=2, n_circ=36, n_axial=3)
-    _sensitivity(wheelsim, tmp_path, "maneuver", wheel, base_dt=5e-5, base_compression=2.0, settle_time=0.2, timeout=600)
+    _sensitivity(wheelsim, tmp_path, "maneuver", wheel, base_dt=1e-5, base_compression=0.5, settle_time=0.2,
+                 timeout=900, real_drive_time=0.5)
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("scenario", ["maneuver", "obstacle"])
 def test_thesis_wheel_is_quasi_static(wheelsim, tmp_path, scenario):
     wheel = wheel_mesh(n_radial=2, n_circ=86, n_axial=10)
-    _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt=2e-5, base_compression=2.0, settle_time=0.2, timeout=3600)
+    _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt=5e-6, base_compression=0.5, settle_time=0.2,
+                 timeout=7200, real_drive_time=0.5 if scenario == "maneuver" else 1.6)
