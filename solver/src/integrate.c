@@ -17,6 +17,8 @@ struct wsWork {
     double *vox, *voy, *voz, *wox, *woy, *woz; /* velocities at n-1/2 */
     double *fex, *fey, *fez, *mex, *mey, *mez; /* external loads and gravity */
     double hubVo[3], hubWo;                    /* hub velocity and spin at n-1/2 */
+    double *acc;                               /* 3 x nn accelerations */
+    double *cgX, *cgR, *cgZ, *cgP, *cgQ, *mdv;  /* 3 per selectively scaled node */
 };
 
 wsWork *wsCreateWork(const wsModel *m)
@@ -35,6 +37,9 @@ wsWork *wsCreateWork(const wsModel *m)
     double **a[] = {&w->vox, &w->voy, &w->voz, &w->wox, &w->woy, &w->woz,
                     &w->fex, &w->fey, &w->fez, &w->mex, &w->mey, &w->mez};
     for (size_t k = 0; k < sizeof a / sizeof a[0]; ++k) *a[k] = wsAlloc((size_t)m->nn, sizeof(double));
+    w->acc = wsAlloc(3 * (size_t)m->nn, sizeof(double));
+    double **b[] = {&w->cgX, &w->cgR, &w->cgZ, &w->cgP, &w->cgQ, &w->mdv};
+    for (size_t k = 0; k < sizeof b / sizeof b[0]; ++k) *b[k] = wsAlloc(3 * (size_t)m->nsmsNodes, sizeof(double));
     return w;
 }
 
@@ -42,7 +47,8 @@ void wsDestroyWork(wsWork *w)
 {
     if (!w) return;
     double *a[] = {w->hexX, w->hexF, w->shX, w->shR, w->shF, w->shM, w->bmX, w->bmR, w->bmF, w->bmM,
-                   w->vox, w->voy, w->voz, w->wox, w->woy, w->woz, w->fex, w->fey, w->fez, w->mex, w->mey, w->mez};
+                   w->vox, w->voy, w->voz, w->wox, w->woy, w->woz, w->fex, w->fey, w->fez, w->mex, w->mey, w->mez,
+                   w->acc, w->cgX, w->cgR, w->cgZ, w->cgP, w->cgQ, w->mdv};
     for (size_t k = 0; k < sizeof a / sizeof a[0]; ++k) wsFree(a[k]);
     wsFree(w);
 }
@@ -201,6 +207,99 @@ static void externalForces(wsModel *m, wsWork *w, double t)
     }
 }
 
+static int freeNode(const wsModel *m, int i) { return m->active[i] && !m->hubNode[i] && m->mass[i] > 0.0; }
+
+/* y = M x on the nodes of the selectively scaled elements (local numbering,
+ * 3 per node): lumped part plus mu_e (x_a - mean_e x) for every element. */
+static void massApply(const wsModel *m, const double *x, double *y)
+{
+    int ns = m->nsmsNodes;
+    for (int j = 0; j < ns; ++j) {
+        double mj = m->smsMass[j];
+        y[3 * j] = mj * x[3 * j];
+        y[3 * j + 1] = mj * x[3 * j + 1];
+        y[3 * j + 2] = mj * x[3 * j + 2];
+    }
+    for (int e = 0; e < m->nsms; ++e) {
+        int a0 = m->smsStart[e], a1 = m->smsStart[e + 1];
+        double mu = m->smsMu[e], inv = 1.0 / (double)(a1 - a0);
+        double mean[3] = {0, 0, 0};
+        for (int a = a0; a < a1; ++a) {
+            const double *xa = x + 3 * m->smsLocal[a];
+            mean[0] += xa[0];
+            mean[1] += xa[1];
+            mean[2] += xa[2];
+        }
+        for (int k = 0; k < 3; ++k) mean[k] *= inv;
+        for (int a = a0; a < a1; ++a) {
+            int l = 3 * m->smsLocal[a];
+            y[l] += mu * (x[l] - mean[0]);
+            y[l + 1] += mu * (x[l + 1] - mean[1]);
+            y[l + 2] += mu * (x[l + 2] - mean[2]);
+        }
+    }
+}
+
+/* Accelerations a = M^-1 f of the free nodes (component-major 3 x nn):
+ * lumped division, and for the nodes of selectively scaled elements a
+ * Jacobi-preconditioned conjugate gradient warm started from the previous
+ * step, to a relative residual cgTol. */
+static void accelerations(wsModel *m, wsWork *w)
+{
+    int nn = m->nn, ns = m->nsmsNodes;
+    double *a = w->acc;
+    const double *f[3] = {m->fx, m->fy, m->fz};
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < nn; ++i) a[k * nn + i] = freeNode(m, i) ? f[k][i] / m->mass[i] : 0.0;
+    if (m->nsms == 0) return;
+    double *x = w->cgX, *r = w->cgR, *z = w->cgZ, *p = w->cgP, *q = w->cgQ;
+    /* x holds the previous solution (warm start) */
+    massApply(m, x, q);
+    double fn = 0.0, rz = 0.0, rn = 0.0;
+    for (int j = 0; j < ns; ++j) {
+        int i = m->smsGlobal[j];
+        double id = 1.0 / m->smsDiag[j];
+        for (int k = 0; k < 3; ++k) {
+            int l = 3 * j + k;
+            double fi = f[k][i];
+            r[l] = fi - q[l];
+            z[l] = r[l] * id;
+            p[l] = z[l];
+            rz += r[l] * z[l];
+            fn += fi * fi;
+            rn += r[l] * r[l];
+        }
+    }
+    double tol2 = m->cgTol * m->cgTol * fn;
+    for (int it = 0; it < 500 && rn > tol2; ++it) {
+        massApply(m, p, q);
+        double pq = 0.0;
+        for (int l = 0; l < 3 * ns; ++l) pq += p[l] * q[l];
+        if (!(pq > 0.0)) break;
+        double alpha = rz / pq, rzNew = 0.0;
+        rn = 0.0;
+        for (int j = 0; j < ns; ++j) {
+            double id = 1.0 / m->smsDiag[j];
+            for (int k = 0; k < 3; ++k) {
+                int l = 3 * j + k;
+                x[l] += alpha * p[l];
+                r[l] -= alpha * q[l];
+                z[l] = r[l] * id;
+                rzNew += r[l] * z[l];
+                rn += r[l] * r[l];
+            }
+        }
+        double beta = rzNew / rz;
+        rz = rzNew;
+        for (int l = 0; l < 3 * ns; ++l) p[l] = z[l] + beta * p[l];
+        m->cgIterations++;
+    }
+    for (int j = 0; j < ns; ++j) {
+        int i = m->smsGlobal[j];
+        for (int k = 0; k < 3; ++k) a[k * nn + i] = x[3 * j + k];
+    }
+}
+
 /* v^{n+1/2} from v^{n-1/2} under f and the damping force -c m v, integrated
  * exactly over the step: v+ = v- e^{-c dt} + dt (f/m) (1 - e^{-c dt})/(c dt),
  * stable for any c dt (heavy damping relaxes a stiff model monotonically).
@@ -221,11 +320,15 @@ static void velocities(wsModel *m, wsWork *w, double dtv, double c)
         m->mx[i] = m->mix[i] + w->mex[i];
         m->my[i] = m->miy[i] + w->mey[i];
         m->mz[i] = m->miz[i] + w->mez[i];
-        if (!m->active[i] || m->hubNode[i] || m->mass[i] <= 0.0) continue;
-        double h = dtv * phi / m->mass[i];
-        m->vx[i] = decay * m->vx[i] + h * m->fx[i];
-        m->vy[i] = decay * m->vy[i] + h * m->fy[i];
-        m->vz[i] = decay * m->vz[i] + h * m->fz[i];
+    }
+    accelerations(m, w);
+    int nn = m->nn;
+    for (int i = 0; i < nn; ++i) {
+        if (!freeNode(m, i)) continue;
+        double h = dtv * phi;
+        m->vx[i] = decay * m->vx[i] + h * w->acc[i];
+        m->vy[i] = decay * m->vy[i] + h * w->acc[nn + i];
+        m->vz[i] = decay * m->vz[i] + h * w->acc[2 * nn + i];
         if (m->hasRot[i] && m->jrot[i] > 0.0) {
             /* isotropic rotary inertia: J w' = M (no gyroscopic term) */
             double hj = dtv * phi / m->jrot[i];
@@ -284,6 +387,36 @@ static void energies(wsModel *m, wsWork *w, double dtv, int first)
     double ke = 0.0, work = 0.0, damp = 0.0, wabs = 0.0;
     double hubF[3] = {0, 0, 0}, hubT = 0.0;
     double dw = dtv; /* length of the interval the increments cover */
+    if (m->nsms > 0) {
+        /* M (v+ - v-) with the selective part, for the damping work; and the
+         * kinetic energy of the deformation modes it carries */
+        double *dv = w->cgQ;
+        for (int j = 0; j < m->nsmsNodes; ++j) {
+            int i = m->smsGlobal[j];
+            dv[3 * j] = m->vx[i] - w->vox[i];
+            dv[3 * j + 1] = m->vy[i] - w->voy[i];
+            dv[3 * j + 2] = m->vz[i] - w->voz[i];
+        }
+        massApply(m, dv, w->mdv);
+        for (int e = 0; e < m->nsms; ++e) {
+            int a0 = m->smsStart[e], a1 = m->smsStart[e + 1];
+            double mean[3] = {0, 0, 0}, sum = 0.0;
+            for (int a = a0; a < a1; ++a) {
+                int i = m->smsGlobal[m->smsLocal[a]];
+                double v[3] = {m->vx[i], m->vy[i], m->vz[i]}, vo[3] = {w->vox[i], w->voy[i], w->voz[i]};
+                for (int k = 0; k < 3; ++k) mean[k] += (first ? vo[k] : 0.5 * (vo[k] + v[k])) / (a1 - a0);
+            }
+            for (int a = a0; a < a1; ++a) {
+                int i = m->smsGlobal[m->smsLocal[a]];
+                double v[3] = {m->vx[i], m->vy[i], m->vz[i]}, vo[3] = {w->vox[i], w->voy[i], w->voz[i]};
+                for (int k = 0; k < 3; ++k) {
+                    double d = (first ? vo[k] : 0.5 * (vo[k] + v[k])) - mean[k];
+                    sum += d * d;
+                }
+            }
+            ke += 0.5 * m->smsMu[e] * sum;
+        }
+    }
     for (int i = 0; i < m->nn; ++i) {
         m->rx[i] = m->ry[i] = m->rz[i] = 0.0;
         if (!m->active[i]) continue;
@@ -301,7 +434,9 @@ static void energies(wsModel *m, wsWork *w, double dtv, int first)
         wabs += fabs(pe);
         double r[3] = {0, 0, 0};
         for (int k = 0; k < 3; ++k) {
-            double g = mi * (vn[k] - vo[k]) / dtv - f[k];
+            int l = m->nsms > 0 ? m->smsOf[i] : -1;
+            double mdv = l >= 0 ? w->mdv[3 * l + k] : mi * (vn[k] - vo[k]);
+            double g = mdv / dtv - f[k];
             int fixed = m->hubNode[i] || (m->fixMask[i] & (1 << k));
             if (fixed) r[k] = g;
             else damp -= dw * g * vm[k];

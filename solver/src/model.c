@@ -3,6 +3,7 @@
 #include "model.h"
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 #include "beam2.h"
@@ -66,10 +67,11 @@ static wsStatus readControl(wsModel *m)
     k->energyTol = 0.1;
     k->safety = 0.9;
     k->maxSteps = 50000000L;
+    k->selective = 1;
     if (s) return s;
     if (!c) return ws_ok;
     const char *const allowed[] = {"SETTLE_TIME", "DRIVE_TIME", "DAMPING", "DRIVE_DAMPING", "DT",
-                                   "MAX_STEPS", "GRAVITY", "ENERGY_TOL", "SAFETY", NULL};
+                                   "MAX_STEPS", "GRAVITY", "ENERGY_TOL", "SAFETY", "MASS_SCALING", NULL};
     if ((s = wsCard_Allow(d, c, allowed))) return s;
     if ((s = wsCard_NoData(d, c))) return s;
     if ((s = wsCard_Double(d, c, "SETTLE_TIME", 0, 0.0, 0.0, 1e6, 0, &k->settleTime))) return s;
@@ -82,6 +84,11 @@ static wsStatus readControl(wsModel *m)
     if ((s = wsCard_Double(d, c, "SAFETY", 0, 0.9, 0.0, 1.0, 1, &k->safety))) return s;
     if ((s = wsCard_Long(d, c, "MAX_STEPS", 0, 50000000L, 1, 2000000000L, &k->maxSteps))) return s;
     if (!wsCard_Find(c, "DT")) k->dtTarget = 0.0;
+    const char *ms;
+    if ((s = wsCard_String(d, c, "MASS_SCALING", 0, &ms))) return s;
+    if (!ms || strcasecmp(ms, "SELECTIVE") == 0) k->selective = 1;
+    else if (strcasecmp(ms, "CONVENTIONAL") == 0) k->selective = 0;
+    else return wsCard_Error(d, c, "MASS_SCALING of *CONTROL must be SELECTIVE or CONVENTIONAL");
     return ws_ok;
 }
 
@@ -425,6 +432,7 @@ static wsStatus setupHexes(wsModel *m, const wsSection *sec, const int *secOf)
     m->hexScale = wsAlloc((size_t)n, sizeof(double));
     m->hexEnergy = wsAlloc((size_t)n, sizeof(double));
     m->hexLen = wsAlloc((size_t)n, sizeof(double));
+    m->hexSms = wsAlloc((size_t)n, 1);
     int h = 0;
     for (int e = 0; e < me->ne; ++e) {
         if (me->elemType[e] != ws_elemHex8) continue;
@@ -502,6 +510,7 @@ static wsStatus setupShells(wsModel *m, const wsSection *sec, const int *secOf)
     m->shScale = wsAlloc((size_t)n, sizeof(double));
     m->shEnergy = wsAlloc((size_t)n, sizeof(double));
     m->shLen = wsAlloc((size_t)n, sizeof(double));
+    m->shSms = wsAlloc((size_t)n, 1);
     int k = 0;
     for (int e = 0; e < me->ne; ++e) {
         if (me->elemType[e] != ws_elemShell4) continue;
@@ -551,6 +560,7 @@ static wsStatus setupBeams(wsModel *m, const wsSection *sec, const int *secOf)
     m->bmLam = wsAlloc((size_t)n, sizeof(double));
     m->bmScale = wsAlloc((size_t)n, sizeof(double));
     m->bmEnergy = wsAlloc((size_t)n, sizeof(double));
+    m->bmSms = wsAlloc((size_t)n, 1);
     int k = 0;
     for (int e = 0; e < me->ne; ++e) {
         if (me->elemType[e] != ws_elemBeam2) continue;
@@ -588,14 +598,17 @@ static wsStatus setupBeams(wsModel *m, const wsSection *sec, const int *secOf)
 static void assembleMasses(wsModel *m, int physical)
 {
     for (int i = 0; i < m->nn; ++i) m->mass[i] = m->jrot[i] = 0.0;
+    /* selectively scaled elements keep their physical translational masses
+     * (their added mass is in the non-diagonal part) */
     for (int h = 0; h < m->nhex; ++h) {
-        double me = m->hexMass[h] * (physical ? 1.0 : m->hexScale[h]) / 8.0;
+        double me = m->hexMass[h] * ((physical || m->hexSms[h]) ? 1.0 : m->hexScale[h]) / 8.0;
         for (int a = 0; a < 8; ++a) m->mass[m->hexNode[8 * h + a]] += me;
     }
     for (int k = 0; k < m->nshell; ++k) {
         double sc = physical ? 1.0 : m->shScale[k];
         double me = m->shMass[k] * sc / 4.0;
         double j = me * wsShell4_RotaryFactor(m->shArea[k], m->shThick[k]);
+        if (m->shSms[k]) me = m->shMass[k] / 4.0;
         for (int a = 0; a < 4; ++a) {
             m->mass[m->shNode[4 * k + a]] += me;
             m->jrot[m->shNode[4 * k + a]] += j;
@@ -605,6 +618,7 @@ static void assembleMasses(wsModel *m, int physical)
         double sc = physical ? 1.0 : m->bmScale[k];
         double me = m->bmMass[k] * sc / 2.0;
         double j = me * wsBeam2_RotaryFactor(m->bmL0[k], m->bmArea[k]);
+        if (m->bmSms[k]) me = m->bmMass[k] / 2.0;
         for (int a = 0; a < 2; ++a) {
             m->mass[m->bmNode[2 * k + a]] += me;
             m->jrot[m->bmNode[2 * k + a]] += j;
@@ -621,6 +635,98 @@ static double contactRate(const wsModel *m, const int *nodes, int nen, const dou
         if (kNode[i] > 0.0 && m->mass[i] > 0.0) r = fmax(r, kNode[i] / m->mass[i]);
     }
     return r;
+}
+
+static int allFree(const wsModel *m, const int *nodes, int nen)
+{
+    for (int a = 0; a < nen; ++a)
+        if (m->hubNode[nodes[a]] || m->fixMask[nodes[a]]) return 0;
+    return 1;
+}
+
+/* Selective mass scaling (Olovsson et al. 2005): a scaled element whose nodes
+ * are all free adds its mass only to the deformation modes. The contact
+ * springs see the unscaled translational masses, so an element whose contact
+ * nodes would then break the step stays conventionally scaled. */
+static void selectElements(wsModel *m, const double *kNode, double lamT)
+{
+    for (int h = 0; h < m->nhex; ++h) m->hexSms[h] = m->hexScale[h] > 1.0 && allFree(m, m->hexNode + 8 * h, 8);
+    for (int k = 0; k < m->nshell; ++k) m->shSms[k] = m->shScale[k] > 1.0 && allFree(m, m->shNode + 4 * k, 4);
+    for (int k = 0; k < m->nbeam; ++k) m->bmSms[k] = m->bmScale[k] > 1.0 && allFree(m, m->bmNode + 2 * k, 2);
+    /* the deformation modes still need lambda_e / s_e + kappa <= lambda_T with
+     * kappa now from the lighter nodes: raise s_e, or fall back to
+     * conventional scaling when the contact spring alone takes half the step */
+    struct {
+        int n, nen;
+        const int *node;
+        const double *lam;
+        double *scale;
+        unsigned char *flag;
+    } fam[3] = {{m->nhex, 8, m->hexNode, m->hexLam, m->hexScale, m->hexSms},
+                {m->nshell, 4, m->shNode, m->shLam, m->shScale, m->shSms},
+                {m->nbeam, 2, m->bmNode, m->bmLam, m->bmScale, m->bmSms}};
+    for (int it = 0; it < 20; ++it) {
+        assembleMasses(m, 0);
+        int changed = 0;
+        for (int f = 0; f < 3; ++f)
+            for (int e = 0; e < fam[f].n; ++e) {
+                if (!fam[f].flag[e]) continue;
+                double kap = contactRate(m, fam[f].node + fam[f].nen * e, fam[f].nen, kNode);
+                if (fam[f].lam[e] / fam[f].scale[e] + kap <= lamT * 1.0000001) continue;
+                if (kap > 0.5 * lamT) fam[f].flag[e] = 0;
+                else fam[f].scale[e] = fam[f].lam[e] / (lamT - kap) * 1.000001;
+                changed = 1;
+            }
+        if (!changed) break;
+    }
+}
+
+static void buildSelective(wsModel *m)
+{
+    int n = 0, nodes = 0;
+    for (int h = 0; h < m->nhex; ++h) if (m->hexSms[h]) ++n, nodes += 8;
+    for (int k = 0; k < m->nshell; ++k) if (m->shSms[k]) ++n, nodes += 4;
+    for (int k = 0; k < m->nbeam; ++k) if (m->bmSms[k]) ++n, nodes += 2;
+    m->nsms = n;
+    m->smsStart = wsAlloc((size_t)n + 1, sizeof(int));
+    m->smsLocal = wsAlloc((size_t)nodes, sizeof(int));
+    m->smsMu = wsAlloc((size_t)n, sizeof(double));
+    m->smsOf = wsAlloc((size_t)m->nn, sizeof(int));
+    m->smsGlobal = wsAlloc((size_t)m->nn, sizeof(int));
+    for (int i = 0; i < m->nn; ++i) m->smsOf[i] = -1;
+    int e = 0, q = 0;
+    struct {
+        int n, nen;
+        const int *node;
+        const double *scale, *mass;
+        const unsigned char *flag;
+    } fam[3] = {{m->nhex, 8, m->hexNode, m->hexScale, m->hexMass, m->hexSms},
+                {m->nshell, 4, m->shNode, m->shScale, m->shMass, m->shSms},
+                {m->nbeam, 2, m->bmNode, m->bmScale, m->bmMass, m->bmSms}};
+    int ns = 0;
+    for (int f = 0; f < 3; ++f)
+        for (int k = 0; k < fam[f].n; ++k) {
+            if (!fam[f].flag[k]) continue;
+            m->smsStart[e] = q;
+            for (int a = 0; a < fam[f].nen; ++a) {
+                int i = fam[f].node[fam[f].nen * k + a];
+                if (m->smsOf[i] < 0) {
+                    m->smsOf[i] = ns;
+                    m->smsGlobal[ns++] = i;
+                }
+                m->smsLocal[q++] = m->smsOf[i];
+            }
+            m->smsMu[e++] = (fam[f].scale[k] - 1.0) * fam[f].mass[k] / fam[f].nen;
+        }
+    m->smsStart[e] = q;
+    m->nsmsNodes = ns;
+    m->smsMass = wsAlloc((size_t)ns, sizeof(double));
+    m->smsDiag = wsAlloc((size_t)ns, sizeof(double));
+    for (int j = 0; j < ns; ++j) m->smsMass[j] = m->smsDiag[j] = m->mass[m->smsGlobal[j]];
+    for (int k = 0; k < n; ++k) {
+        int nen = m->smsStart[k + 1] - m->smsStart[k];
+        for (int a = m->smsStart[k]; a < m->smsStart[k + 1]; ++a) m->smsDiag[m->smsLocal[a]] += m->smsMu[k] * (1.0 - 1.0 / nen);
+    }
 }
 
 /* Stable step and mass scaling (see DECK.md: element eigenvalue bound plus the
@@ -674,6 +780,7 @@ static void setupTimeStep(wsModel *m)
                 assembleMasses(m, 0);
                 if (!changed) break;
             }
+            if (m->control.selective) selectElements(m, kNode, lamT);
             /* a last rise of 0.1 % covers what the loop left */
             m->dt = target / 1.001;
         } else {
@@ -687,6 +794,9 @@ static void setupTimeStep(wsModel *m)
         m->addedMass += m->mass[i] - m->massPhys[i];
         m->physMass += m->massPhys[i];
     }
+    buildSelective(m);
+
+    for (int e = 0; e < m->nsms; ++e) m->addedMass += m->smsMu[e] * (m->smsStart[e + 1] - m->smsStart[e]);
     if (m->addedMass < 0.0) m->addedMass = 0.0;
     wsFree(kNode);
 }

@@ -11,6 +11,7 @@ typedef struct wsControlDef {
     double gravity;                /* m/s^2 along -z */
     double energyTol, safety;
     long maxSteps;
+    int selective;                 /* selective mass scaling (1) or conventional (0) */
 } wsControlDef;
 
 typedef struct wsOutputDef {
@@ -116,6 +117,17 @@ struct wsModel {
     wsLoad *load;
     wsControlDef control;
     wsOutputDef output;
+
+    /* selective mass scaling: element e adds mu_e (I - 1 1^T / n) to the
+     * translational mass of its n nodes (no inertia added to rigid motion) */
+    unsigned char *hexSms, *shSms, *bmSms;
+    int nsms, nsmsNodes;
+    int *smsStart, *smsLocal;  /* element -> local node numbers */
+    int *smsGlobal, *smsOf;    /* local -> global node, global -> local (-1) */
+    double *smsMu;
+    double *smsMass, *smsDiag; /* lumped mass, Jacobi preconditioner (local) */
+    long cgIterations;
+    double cgTol;        /* relative residual of the mass solve */
 
     /* time stepping */
     double dtStable, dt, addedMass, physMass;

@@ -1,6 +1,7 @@
 /* Model lifetime and the time loop: settle, drive, outputs, failure checks. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "hub.h"
 #include "integrate.h"
@@ -32,6 +33,7 @@ wsStatus wsCreateModel(const char *deckPath, wsModel **out, wsError *err)
     s = wsModel_Build(m, err);
     if (s) return s;
     wsHub_Setup(m);
+    m->cgTol = 1e-5;
     return ws_ok;
 }
 
@@ -49,7 +51,7 @@ void wsDestroyModel(wsModel *m)
                  m->shMass, m->shLam, m->shScale, m->shEnergy, m->shLen, m->bmElem, m->bmNode, m->bmMat,
                  m->bmK, m->bmE0, m->bmL0, m->bmArea, m->bmMass, m->bmLam, m->bmScale, m->bmEnergy, m->bc,
                  m->load, m->contact.node, m->contact.area, m->contact.k, m->contact.sg, m->contact.so,
-                 m->contact.fn};
+                 m->contact.fn, m->hexSms, m->shSms, m->bmSms, m->smsStart, m->smsLocal, m->smsGlobal, m->smsOf, m->smsMu, m->smsMass, m->smsDiag};
     for (size_t i = 0; i < sizeof p / sizeof p[0]; ++i) wsFree(p[i]);
     wsFree(m);
 }
@@ -193,7 +195,8 @@ wsStatus wsModel_Run(wsModel *m, const wsRunDef *def, wsError *err)
         const wsProfile *p = &m->prof;
         double tot = p->total > 0.0 ? p->total : 1.0;
         long ne = m->nhex + m->nshell + m->nbeam;
-        fprintf(stderr, "wheelsim: %ld steps of %.4g s (stable %.4g s), added mass %.4g kg\n", m->steps, m->dt, m->dtStable, m->addedMass);
+        fprintf(stderr, "wheelsim: %ld steps of %.4g s (stable %.4g s), added mass %.4g kg, %d selectively scaled elements, %.3g mass-solve iterations per step\n",
+                m->steps, m->dt, m->dtStable, m->addedMass, m->nsms, m->steps > 0 ? (double)m->cgIterations / (double)m->steps : 0.0);
         const char *names[] = {"gather", "kernel", "scatter", "contact", "accelerations", "boundary", "update", "output"};
         double v[] = {p->gather, p->kernel, p->scatter, p->contact, p->accel, p->bc, p->update, p->output};
         for (int k = 0; k < 8; ++k) fprintf(stderr, "wheelsim: profile %-14s %9.4f s %5.1f %%\n", names[k], v[k], 100.0 * v[k] / tot);
