@@ -6,7 +6,7 @@ different order and concurrently) gives the same archive, row for row.
 
 import pandas as pd
 
-from conftest import archive_target, comparable, make_workflow, run_snakemake, zdt1_config
+from campaign_helpers import archive_target, comparable, make_workflow, run_snakemake, zdt1_config
 
 
 def test_archive_is_independent_of_cores(tmp_path):

@@ -14,7 +14,7 @@ import pandas as pd
 from pymoo.optimize import minimize
 from pymoo.problems import get_problem
 
-from conftest import archive_target, comparable, make_workflow, run_snakemake, zdt1_config
+from campaign_helpers import archive_target, comparable, make_workflow, run_snakemake, zdt1_config
 from lunarwheel.campaign_local import run_campaign_local
 from lunarwheel.component_config import component_settings
 from lunarwheel.driver import make_algorithm

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from conftest import archive_target, make_workflow, run_snakemake
+from campaign_helpers import archive_target, make_workflow, run_snakemake
 
 FAKE = Path(__file__).with_name("fake_wheelsim.py")
 SEED = 14

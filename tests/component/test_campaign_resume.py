@@ -17,7 +17,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from conftest import archive_target, comparable, environment, make_workflow, snakemake_command, zdt1_config
+from campaign_helpers import archive_target, comparable, environment, make_workflow, snakemake_command, zdt1_config
 from lunarwheel.campaign_local import run_campaign_local
 
 

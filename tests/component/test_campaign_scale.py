@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 from pymoo.problems import get_problem
 
-from conftest import BIN, ROOT, archive_target, environment, make_workflow, snakemake_command
+from campaign_helpers import BIN, ROOT, archive_target, environment, make_workflow, snakemake_command
 from lunarwheel.atomic_io import write_parquet_atomic, write_pickle_atomic
 from lunarwheel.component_config import component_settings, write_campaign_file
 from lunarwheel.driver import ask_population
