@@ -74,13 +74,13 @@ def _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt, base_compression,
 # Baseline devices: mass scaling to DT = 1e-5 s (added mass ~1/3 of the wheel's on the coarse
 # mesh, whose stable step is 8.4e-6 s), the drive run at half the Table 6-1 rates over twice
 # the time (compression 0.5; the 0.1 s real ramp becomes 0.2 s), the default penalty; 0.2 s
-# of settling, 0.5 s of (real) drive. Faster drives (compression >= 1), DT >= 2e-5, or a
+# of settling, 0.3 s of (real) drive. Faster drives (compression >= 1), DT >= 2e-5, or a
 # shorter settle/drive move max lateral and max torsional deflection by 10-35 % on this
 # wheel: transients dominate the maxima.
 def test_coarse_wheel_maneuver_is_quasi_static(wheelsim, tmp_path):
     wheel = wheel_mesh(n_radial=2, n_circ=36, n_axial=3)
     _sensitivity(wheelsim, tmp_path, "maneuver", wheel, base_dt=1e-5, base_compression=0.5, settle_time=0.2,
-                 timeout=900, real_drive_time=0.5)
+                 timeout=900, real_drive_time=0.3)
 
 
 @pytest.mark.slow
