@@ -116,16 +116,19 @@ class _Problem:
         self.safety = (yield_safety, buckling_safety)
         self.k_buckling = buckling_length_factor
         self.timoshenko = timoshenko
-        lo, hi, self.log = [], [], []
+        limits = []
         for _, kind in cell_type.params:
+            # Lengths and thicknesses are searched in logarithms (they span decades); angles not.
             if kind == "thickness":
-                lo.append(np.log(bounds.t_min)), hi.append(np.log(bounds.t_max)), self.log.append(True)
+                limits.append((np.log(bounds.t_min), np.log(bounds.t_max), True))
             elif kind == "length":
                 scale = cell_type.length_to_cell
-                lo.append(np.log(bounds.L_min / scale)), hi.append(np.log(bounds.L_max / scale)), self.log.append(True)
+                limits.append((np.log(bounds.L_min / scale), np.log(bounds.L_max / scale), True))
             else:
-                lo.append(cell_type.angle_range[0]), hi.append(cell_type.angle_range[1]), self.log.append(False)
-        self.lo, self.hi, self.log = np.array(lo), np.array(hi), np.array(self.log)
+                limits.append((cell_type.angle_range[0], cell_type.angle_range[1], False))
+        self.lo = np.array([lim[0] for lim in limits])
+        self.hi = np.array([lim[1] for lim in limits])
+        self.log = np.array([lim[2] for lim in limits])
         self.cache = {}
         self.n_evaluations = 0
 
