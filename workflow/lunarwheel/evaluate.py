@@ -35,7 +35,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 from .atomic_io import write_json_atomic, write_text_atomic
 from .component_config import component_settings
@@ -88,10 +87,9 @@ def solver_version(solver: str) -> str:
 @functools.cache
 def library_versions() -> str:
     """Versions of the Python libraries an evaluation record depends on."""
-    import meshio
-    import pymoo
+    from importlib.metadata import version
 
-    return f"numpy {np.__version__}, pandas {pd.__version__}, pymoo {pymoo.__version__}, meshio {meshio.__version__}"
+    return ", ".join(f"{name} {version(name)}" for name in ("numpy", "pandas", "pyarrow", "pymoo", "meshio"))
 
 
 def zdt1_version() -> str:
@@ -204,13 +202,15 @@ def evaluate_design(
     ``key``, ``version``, ``wall_time_s`` (s), ``cached``, ``g_compliance`` (-) and the
     evaluator's figures (``f1``, ``f2`` for zdt1; the summary fields for wheelsim).
     """
+    # pyarrow alone: an evaluation job does not pay for importing pandas.
+    import pyarrow.parquet as pq
+
     component_dir = Path(component_dir)
-    population = pd.read_parquet(population_path)
+    population = pq.read_table(population_path).to_pylist()
     if index >= len(population):
         return {"index": index, "scenario": scenario, "status": "absent", "reason": "not asked"}
-    row = population.iloc[index]
-    columns = [c for c in population.columns if c.startswith("x_")]
-    x = row[columns].to_numpy(dtype=float)
+    row = population[index]
+    x = np.array([row[c] for c in row if c.startswith("x_")], dtype=float)
     record = {"generation": int(row["generation"]), "index": index, "design_id": row["design_id"], "scenario": scenario}
     label = f"design={row['design_id']} scenario={scenario}"
     if settings["evaluator"] == "zdt1":
