@@ -115,7 +115,7 @@ wsStatus wsContact_Setup(wsModel *m)
             ++nl;
         }
         if (nl > 0) {
-            p = 0.3 * E / (L / nl);
+            p = 10.0 * E / (L / nl);
         } else {
             double q = 0.0;
             for (int s = 0; s < m->nshell; ++s) {
@@ -125,14 +125,14 @@ wsStatus wsContact_Setup(wsModel *m)
                 double Ls = m->shLen[s];
                 q = fmax(q, m->mat[m->shMat[s]].E[0] * m->shThick[s] / (Ls * Ls));
             }
-            if (q > 0.0) p = 0.3 * q;
+            if (q > 0.0) p = 10.0 * q;
             else {
                 /* beams only: the strut's axial stiffness per unit area */
                 for (int b = 0; b < m->nbeam; ++b) {
                     int touch = slot[m->bmNode[2 * b]] >= 0 || slot[m->bmNode[2 * b + 1]] >= 0;
                     if (touch) q = fmax(q, m->mat[m->bmMat[b]].E[0] / m->bmL0[b]);
                 }
-                p = q > 0.0 ? 0.3 * q : 1e9;
+                p = q > 0.0 ? 10.0 * q : 1e9;
             }
         }
         c->penalty = p;
