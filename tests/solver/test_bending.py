@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import Mesh, box_mesh, isotropic
+from wsharness import Mesh, box_mesh, isotropic
 
 LENGTH = 1.0
 

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import Mesh, isotropic
+from wsharness import Mesh, isotropic
 
 E, RHO, RADIUS, LENGTH, N = 1.0e9, 1000.0, 0.01, 1.0, 20
 

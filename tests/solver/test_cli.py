@@ -15,7 +15,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import SUMMARY_KEYS, box_mesh, isotropic, run_wheelsim, write_case
+from wsharness import SUMMARY_KEYS, box_mesh, isotropic, run_wheelsim, write_case
 
 VERSION_LINE = re.compile(r"^wheelsim \d+\.\d+\.\d+(?:[-+][0-9A-Za-z.-]+)? \(([0-9A-Za-z]+)\)$")
 

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import Mesh, box_mesh, isotropic, node_table
+from wsharness import Mesh, box_mesh, isotropic, node_table
 from wheel_model import wheel_mesh
 
 G = 9.81

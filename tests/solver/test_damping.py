@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import box_mesh, isotropic
+from wsharness import box_mesh, isotropic
 
 
 def _run(case, damping, duration, name):

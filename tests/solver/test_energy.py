@@ -10,7 +10,7 @@ kinetic energy. Required within 1 % of it over the whole history, with and witho
 import numpy as np
 import pytest
 
-from conftest import box_mesh, isotropic
+from wsharness import box_mesh, isotropic
 
 
 # Penalty None: the solver's default (p = E_c / L_c); 0.1: the setting DECK.md recommends for

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import Mesh, box_mesh, cpu_count, isotropic, orthotropic
+from wsharness import Mesh, box_mesh, cpu_count, isotropic, orthotropic
 from wheel_model import scenario_deck, wheel_mesh
 
 N_CASES = 1000

@@ -26,7 +26,7 @@ force stays within 10 % of W over the averaging window.
 import numpy as np
 import pytest
 
-from conftest import isotropic
+from wsharness import isotropic
 from wheel_model import wheel_mesh
 
 W, MU = 490.5, 0.3

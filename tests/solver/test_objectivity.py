@@ -12,7 +12,7 @@ kinetic energy must be conserved, and the block must have turned by w t.
 import numpy as np
 import pytest
 
-from conftest import box_mesh, node_table, orthotropic
+from wsharness import box_mesh, node_table, orthotropic
 
 EDGE = 0.1
 RHO = 20.3

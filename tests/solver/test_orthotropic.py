@@ -17,7 +17,7 @@ x, z, y (up to sign, which no modulus sees).
 import numpy as np
 import pytest
 
-from conftest import box_mesh, node_table, orthotropic
+from wsharness import box_mesh, node_table, orthotropic
 
 # Table 6-4 (thesis), solution MT: E_xx, E_yy, E_zz, G_xy, G_yz, G_zx (Pa), nu_xy, nu_yz, nu_zx, rho.
 CONSTANTS = dict(e1=1.13e6, e2=1.67e6, e3=0.61e6, g12=2.08e6, g23=1.14e6, g31=2.01e6, nu12=0.13, nu23=0.24, nu31=0.08)

@@ -20,7 +20,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pytest
 
-from conftest import cpu_count, run_ok
+from wsharness import cpu_count, run_ok
 from wheel_model import scenario_deck, wheel_mesh
 
 OBJECTIVES = {"maneuver": ["max_lateral_deflection", "rms_contact_area", "max_torsional_deflection"],

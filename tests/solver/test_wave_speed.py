@@ -12,7 +12,7 @@ slope. Both must match within 2 %.
 import numpy as np
 import pandas as pd
 
-from conftest import box_mesh, isotropic
+from wsharness import box_mesh, isotropic
 
 E, RHO = 1.0e6, 1000.0
 LENGTH, SIDE, N = 1.0, 0.02, 100
