@@ -20,12 +20,12 @@ ROOT = Path(__file__).resolve().parents[2]
 PROFILE = ROOT / "workflow" / "profiles" / "default"
 BIN = Path(sys.executable).parent
 
-SNAKEFILE = f"""\
+SNAKEFILE = """\
 configfile: "config.yaml"
 
 
-include: "{ROOT}/workflow/rules/solver.smk"
-include: "{ROOT}/workflow/rules/component.smk"
+include: "{rules}/solver.smk"
+include: "{rules}/component.smk"
 
 
 rule all:
@@ -45,10 +45,10 @@ def environment() -> dict:
     return env
 
 
-def make_workflow(folder: Path, config: dict) -> Path:
-    """Write the scratch Snakefile and config.yaml into ``folder``; return it."""
+def make_workflow(folder: Path, config: dict, rules: Path = ROOT / "workflow" / "rules") -> Path:
+    """Write the scratch Snakefile (including the rule files in ``rules``) and config.yaml."""
     folder.mkdir(parents=True, exist_ok=True)
-    (folder / "Snakefile").write_text(SNAKEFILE)
+    (folder / "Snakefile").write_text(SNAKEFILE.format(rules=rules))
     (folder / "config.yaml").write_text(yaml.safe_dump(config))
     return folder
 

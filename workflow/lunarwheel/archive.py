@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 
 from .atomic_io import write_parquet_atomic
-from .component_config import component_settings, fingerprint, n_generations
+from .component_config import add_override_options, component_settings, load_campaign, fingerprint, n_generations
 from .generation import generation_dir, verified_generations
 
 __all__ = ["build_archive", "pareto_set", "write_archive"]
@@ -74,10 +74,10 @@ def main(argv=None) -> int:
     parser.add_argument("--campaign", required=True, help="campaign.json")
     parser.add_argument("--archive", required=True)
     parser.add_argument("--pareto", required=True)
+    add_override_options(parser)
     args = parser.parse_args(argv)
     try:
-        with open(args.campaign, encoding="utf-8") as stream:
-            settings = component_settings(json.load(stream)["settings"])
+        settings = load_campaign(args.campaign, args)
         n_archive, n_pareto = write_archive(Path(args.campaign).parent, settings, args.archive, args.pareto)
     except (OSError, ValueError) as exc:
         print(f"lunarwheel.archive: {exc}", file=sys.stderr)

@@ -28,6 +28,9 @@ __all__ = [
     "fingerprint",
     "NON_DEFINING_KEYS",
     "write_campaign_file",
+    "load_campaign",
+    "override_arguments",
+    "add_override_options",
 ]
 
 SCHEMA_PATH = Path(__file__).resolve().parent.parent / "schemas" / "component.schema.yaml"
@@ -146,3 +149,55 @@ def write_campaign_file(settings: dict, path) -> None:
 
     settings = component_settings(settings)
     write_json_atomic(path, {"settings": settings, "fingerprint": fingerprint(settings)})
+
+
+def add_override_options(parser) -> None:
+    """CLI options for the settings that do not define the optimisation (NON_DEFINING_KEYS).
+
+    The rules pass them from the current config on every call, so changing one of them never
+    rewrites ``campaign.json`` (which would make every later job out of date); the value in
+    ``campaign.json`` is only a fallback for calls by hand.
+    """
+    parser.add_argument("--evaluations", type=int, help="evaluation budget (-)")
+    parser.add_argument("--timeout", type=float, help="wall-clock limit of one evaluation (s)")
+    parser.add_argument("--hv-reference", type=float, nargs="+", help="hypervolume reference point")
+    for name in ("TO-1", "TO-2", "TO-3"):
+        parser.add_argument(f"--weights-{name.lower()}", type=float, nargs=3, help=f"{name} weights (-)")
+    parser.add_argument("--strain-interval", type=float, help="strain frame interval of trade-off re-runs (s)")
+
+
+def load_campaign(path, args=None) -> dict:
+    """The settings of ``campaign.json``, with the override options of ``args`` applied."""
+    with open(path, encoding="utf-8") as stream:
+        settings = json.load(stream)["settings"]
+    if args is not None:
+        if getattr(args, "evaluations", None) is not None:
+            settings["algorithm"]["evaluations"] = args.evaluations
+        if getattr(args, "timeout", None) is not None:
+            settings["simulation"]["timeout"] = args.timeout
+        if getattr(args, "hv_reference", None) is not None:
+            settings["hypervolume_reference"] = list(args.hv_reference)
+        for name in ("TO-1", "TO-2", "TO-3"):
+            value = getattr(args, f"weights_{name.lower().replace('-', '_')}", None)
+            if value is not None:
+                settings["tradeoffs"][name] = list(value)
+        if getattr(args, "strain_interval", None) is not None:
+            settings["tradeoffs"]["strain_interval"] = args.strain_interval
+    return component_settings(settings)
+
+
+def override_arguments(settings: dict, *keys: str) -> str:
+    """Command-line text of the override options ``keys`` from ``settings`` (for the rules)."""
+    parts = []
+    for key in keys:
+        if key == "evaluations":
+            parts.append(f"--evaluations {settings['algorithm']['evaluations']}")
+        elif key == "timeout":
+            parts.append(f"--timeout {settings['simulation']['timeout']!r}")
+        elif key == "hv_reference" and settings["hypervolume_reference"] is not None:
+            parts.append("--hv-reference " + " ".join(repr(float(v)) for v in settings["hypervolume_reference"]))
+        elif key == "tradeoffs":
+            for name in ("TO-1", "TO-2", "TO-3"):
+                parts.append(f"--weights-{name.lower()} " + " ".join(repr(float(v)) for v in settings["tradeoffs"][name]))
+            parts.append(f"--strain-interval {settings['tradeoffs']['strain_interval']!r}")
+    return " ".join(parts)

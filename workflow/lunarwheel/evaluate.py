@@ -10,7 +10,8 @@ temporary name and renamed when complete, so an interrupted run leaves no entry.
 Statuses: ``ok``; ``failed`` (wheelsim exit 2 or 3, or a crash signal, with the solver's
 one-line reason); ``timeout`` (the run exceeded the configured wall-clock limit and was
 killed); ``infeasible`` (compliance not positive definite, eq 6.1: never simulated);
-``absent`` (pymoo asked fewer designs than the population size). A failure is a result:
+``absent`` (pymoo asked fewer designs than the population size). A timeout is not cached
+(it depends on the limit, not on the deck). A failure is a result:
 the campaign goes on and the design counts as infeasible. What is not a result - the
 solver missing, exit 1 (cannot write outputs), a kill from outside - raises, so the job
 fails and Snakemake's ``--retries`` may run it again.
@@ -37,7 +38,7 @@ from pathlib import Path
 import numpy as np
 
 from .atomic_io import write_json_atomic, write_text_atomic
-from .component_config import component_settings
+from .component_config import add_override_options, component_settings, load_campaign
 from .deck import deck_text
 from .design_space import compliance_violation, layer_materials, to_physical, variable_names
 
@@ -177,6 +178,11 @@ def run_cached(component_dir, deck: str, version: str, run, label: str) -> dict:
         result = run(workdir)
         wall = time.perf_counter() - start
         result = {**result, "key": key, "version": version, "wall_time_s": wall, "libraries": library_versions()}
+        if result["status"] == "timeout":
+            # Not a property of the deck but of the limit: a later call may allow longer.
+            shutil.rmtree(workdir, ignore_errors=True)
+            _log_evaluation(component_dir, key, label, result["status"], wall)
+            return {**result, "cached": False}
         write_json_atomic(workdir / "result.json", result)
         try:
             os.rename(workdir, final)
@@ -242,10 +248,10 @@ def main(argv=None) -> int:
     parser.add_argument("--scenario", required=True, help="maneuver, obstacle or analytic")
     parser.add_argument("--solver", help="wheelsim executable")
     parser.add_argument("--output", required=True, help="output evaluation record (.json)")
+    add_override_options(parser)
     args = parser.parse_args(argv)
     try:
-        with open(args.campaign, encoding="utf-8") as stream:
-            settings = component_settings(json.load(stream)["settings"])
+        settings = load_campaign(args.campaign, args)
         component_dir = Path(args.campaign).parent
         record = evaluate_design(settings, component_dir, args.population, args.index, args.scenario, args.solver)
     except (OSError, ValueError) as exc:

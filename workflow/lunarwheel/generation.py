@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 
 from .atomic_io import write_json_atomic, write_pickle_atomic
-from .component_config import component_settings, fingerprint, n_generations, objective_names
+from .component_config import add_override_options, component_settings, load_campaign, fingerprint, n_generations, objective_names
 from .driver import tell_objectives
 from .progress import append_progress, front_hypervolume, progress_line
 
@@ -149,10 +149,10 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m lunarwheel.generation", description="tell one generation")
     parser.add_argument("--campaign", required=True, help="campaign.json")
     parser.add_argument("--generation", type=int, required=True)
+    add_override_options(parser)
     args = parser.parse_args(argv)
     try:
-        with open(args.campaign, encoding="utf-8") as stream:
-            settings = component_settings(json.load(stream)["settings"])
+        settings = load_campaign(args.campaign, args)
         tell_generation(Path(args.campaign).parent, args.generation, settings)
     except (OSError, ValueError) as exc:
         print(f"lunarwheel.generation: {exc}", file=sys.stderr)

@@ -30,7 +30,7 @@ import numpy as np
 import pandas as pd
 
 from .atomic_io import write_json_atomic, write_parquet_atomic
-from .component_config import component_settings, scenario_names
+from .component_config import add_override_options, component_settings, load_campaign, scenario_names
 from .deck import deck_text
 from .design_space import variable_names
 from .evaluate import _run_wheelsim, run_cached, solver_version
@@ -140,10 +140,11 @@ def main(argv=None) -> int:
     write.add_argument("--selected", required=True)
     write.add_argument("--output", required=True)
     write.add_argument("records", nargs="*")
+    for command in (select, rerun, write):
+        add_override_options(command)
     args = parser.parse_args(argv)
     try:
-        with open(args.campaign, encoding="utf-8") as stream:
-            settings = component_settings(json.load(stream)["settings"])
+        settings = load_campaign(args.campaign, args)
         component_dir = Path(args.campaign).parent
         if args.command == "select":
             selected = select_tradeoffs(pd.read_parquet(args.archive), settings)

@@ -30,6 +30,7 @@ from lunarwheel.component_config import (
     component_settings,
     fingerprint,
     n_generations,
+    override_arguments,
     scenario_names,
 )
 from lunarwheel.generation import generation_dir, verified_generations
@@ -158,13 +159,16 @@ rule write_campaign_settings:
     output:
         campaign="results/{campaign}/component/campaign.json",
     params:
-        settings=COMPONENT,
+        # Only what defines the optimisation: a new budget, timeout or trade-off weight
+        # does not rewrite campaign.json (which would make every later job out of date);
+        # the rules pass those to the CLIs as options instead.
+        fingerprint=COMPONENT_FINGERPRINT,
     log:
         "results/{campaign}/logs/write_campaign_settings/campaign.log",
     run:
         from lunarwheel.component_config import write_campaign_file
 
-        write_campaign_file(params.settings, output.campaign)
+        write_campaign_file(COMPONENT, output.campaign)
 
 
 rule write_mesh:
@@ -204,12 +208,13 @@ rule evaluate_design:
         record="results/{campaign}/component/gen_{gen}/evals/{index}_{scenario}.json",
     params:
         solver=component_solver_option,
+        options=override_arguments(COMPONENT, "timeout"),
     threads: 1
     log:
         "results/{campaign}/logs/evaluate_design/gen_{gen}/{index}_{scenario}.log",
     shell:
         "python -m lunarwheel.evaluate --campaign {input.campaign} --population {input.population} "
-        "--index {wildcards.index} --scenario {wildcards.scenario} {params.solver} "
+        "--index {wildcards.index} --scenario {wildcards.scenario} {params.solver} {params.options} "
         "--output {output.record} > {log} 2>&1"
 
 
@@ -235,11 +240,13 @@ checkpoint tell_generation:
     output:
         algorithm="results/{campaign}/component/gen_{gen}/algorithm.pkl",
         state="results/{campaign}/component/gen_{gen}/state.json",
+    params:
+        options=override_arguments(COMPONENT, "evaluations", "hv_reference"),
     log:
         "results/{campaign}/logs/tell_generation/gen_{gen}.log",
     shell:
         "python -m lunarwheel.generation --campaign {input.campaign} --generation {wildcards.gen} "
-        "> {log} 2>&1 && tail -n 1 {log} >&2"
+        "{params.options} > {log} 2>&1 && tail -n 1 {log} >&2"
 
 
 rule write_archive:
@@ -249,11 +256,13 @@ rule write_archive:
     output:
         archive="results/{campaign}/component/archive.parquet",
         pareto="results/{campaign}/component/pareto.parquet",
+    params:
+        options=override_arguments(COMPONENT, "evaluations"),
     log:
         "results/{campaign}/logs/write_archive/archive.log",
     shell:
         "python -m lunarwheel.archive --campaign {input.campaign} --archive {output.archive} "
-        "--pareto {output.pareto} > {log} 2>&1"
+        "--pareto {output.pareto} {params.options} > {log} 2>&1"
 
 
 rule select_tradeoffs:
@@ -262,11 +271,13 @@ rule select_tradeoffs:
         archive="results/{campaign}/component/archive.parquet",
     output:
         selected="results/{campaign}/component/tradeoffs/selected.parquet",
+    params:
+        options=override_arguments(COMPONENT, "tradeoffs"),
     log:
         "results/{campaign}/logs/select_tradeoffs/select.log",
     shell:
         "python -m lunarwheel.tradeoff select --campaign {input.campaign} --archive {input.archive} "
-        "--output {output.selected} > {log} 2>&1"
+        "{params.options} --output {output.selected} > {log} 2>&1"
 
 
 rule rerun_tradeoff:
@@ -277,13 +288,15 @@ rule rerun_tradeoff:
         solver=ancient(COMPONENT["solver"]),
     output:
         record="results/{campaign}/component/tradeoffs/{tradeoff}_{scenario}.json",
+    params:
+        options=override_arguments(COMPONENT, "tradeoffs", "timeout"),
     threads: 1
     log:
         "results/{campaign}/logs/rerun_tradeoff/{tradeoff}_{scenario}.log",
     shell:
         "python -m lunarwheel.tradeoff rerun --campaign {input.campaign} --selected {input.selected} "
         "--tradeoff {wildcards.tradeoff} --scenario {wildcards.scenario} --solver {input.solver} "
-        "--output {output.record} > {log} 2>&1"
+        "{params.options} --output {output.record} > {log} 2>&1"
 
 
 rule write_tradeoffs:
