@@ -323,17 +323,27 @@ static void velocities(wsModel *m, wsWork *w, double dtv, double c)
     }
     accelerations(m, w);
     int nn = m->nn;
+    /* in the drive phase the damping acts on the motion relative to the hub's
+     * rigid-body velocity field v_r = v_hub + w_hub x (x - c), so it calms
+     * vibrations without dragging the rolling, sliding wheel */
+    int relative = m->hub.present && wsModel_Phase(m, m->t) == 1 && c > 0.0;
     for (int i = 0; i < nn; ++i) {
         if (!freeNode(m, i)) continue;
-        double h = dtv * phi;
-        m->vx[i] = decay * m->vx[i] + h * w->acc[i];
-        m->vy[i] = decay * m->vy[i] + h * w->acc[nn + i];
-        m->vz[i] = decay * m->vz[i] + h * w->acc[2 * nn + i];
+        double h = dtv * phi, vr[3] = {0, 0, 0};
+        if (relative) {
+            double px = m->x[i] - m->hub.c[0], pz = m->z[i] - m->hub.c[2];
+            vr[0] = m->hub.v[0] + m->hub.w * pz;
+            vr[1] = m->hub.v[1];
+            vr[2] = m->hub.v[2] - m->hub.w * px;
+        }
+        m->vx[i] = vr[0] + decay * (m->vx[i] - vr[0]) + h * w->acc[i];
+        m->vy[i] = vr[1] + decay * (m->vy[i] - vr[1]) + h * w->acc[nn + i];
+        m->vz[i] = vr[2] + decay * (m->vz[i] - vr[2]) + h * w->acc[2 * nn + i];
         if (m->hasRot[i] && m->jrot[i] > 0.0) {
             /* isotropic rotary inertia: J w' = M (no gyroscopic term) */
-            double hj = dtv * phi / m->jrot[i];
+            double hj = dtv * phi / m->jrot[i], wr = relative ? m->hub.w : 0.0;
             m->wx[i] = decay * m->wx[i] + hj * m->mx[i];
-            m->wy[i] = decay * m->wy[i] + hj * m->my[i];
+            m->wy[i] = wr + decay * (m->wy[i] - wr) + hj * m->my[i];
             m->wz[i] = decay * m->wz[i] + hj * m->mz[i];
         }
     }

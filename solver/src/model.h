@@ -138,7 +138,8 @@ struct wsModel {
     double pendingWork, pendingDamp, pendingAbs; /* first half step, booked after row 0 */
     /* objectives over the drive phase */
     double maxLat, maxTors, sumArea2, sumTorque, sumFx, sumFy;
-    long nDrive, nDriveHalf;
+    long nDrive, nDriveHalf, window, windowCount;
+    double windowLat, windowTors;
     double lateral, torsional;
     double hubPosN[3];         /* hub centre at t^n (before the position update) */
     wsProfile prof;

@@ -56,20 +56,37 @@ void wsDestroyModel(wsModel *m)
     wsFree(m);
 }
 
-/* Objective figures over the drive phase (every step). */
-static void accumulate(wsModel *m)
+/* Objective figures over the drive phase. The maxima are taken over means of
+ * 200 equal windows of the drive phase, so that a single-step spike (a node
+ * entering the contact patch) cannot set them; RMS area and mean forces use
+ * every step. */
+static void accumulate(wsModel *m, int last)
 {
     double ts = m->control.settleTime, td = m->control.driveTime;
     if (wsModel_Phase(m, m->t) != 1 || td <= 0.0) return;
     m->nDrive++;
-    m->maxLat = fmax(m->maxLat, fabs(m->lateral));
-    m->maxTors = fmax(m->maxTors, fabs(m->torsional));
     m->sumArea2 += m->contact.areaInContact * m->contact.areaInContact;
     if (m->t >= ts + 0.5 * td) {
         m->nDriveHalf++;
         m->sumTorque += m->hub.torque;
         m->sumFx += m->hub.fx;
         m->sumFy += m->hub.fy;
+    }
+    long win = (long)floor((m->t - ts) / td * 200.0);
+    if (win > 199) win = 199;
+    if (win != m->window && m->windowCount > 0) {
+        m->maxLat = fmax(m->maxLat, fabs(m->windowLat / m->windowCount));
+        m->maxTors = fmax(m->maxTors, fabs(m->windowTors / m->windowCount));
+        m->windowLat = m->windowTors = 0.0;
+        m->windowCount = 0;
+    }
+    m->window = win;
+    m->windowLat += m->lateral;
+    m->windowTors += m->torsional;
+    m->windowCount++;
+    if (last) {
+        m->maxLat = fmax(m->maxLat, fabs(m->windowLat / m->windowCount));
+        m->maxTors = fmax(m->maxTors, fabs(m->windowTors / m->windowCount));
     }
 }
 
@@ -152,7 +169,7 @@ wsStatus wsModel_Run(wsModel *m, const wsRunDef *def, wsError *err)
             failed = 1;
             break;
         }
-        accumulate(m);
+        accumulate(m, n == N);
         double to = wsWallClock();
         /* output times on a fixed grid, compared in step units to stay exact */
         if (n == N || m->t + 0.5 * m->dt >= (double)nextH * hdt) {
