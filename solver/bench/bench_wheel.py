@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -70,10 +71,13 @@ def main(argv=None):
     args = parse_args(argv)
     if not args.no_build:
         subprocess.run(["make", "-C", str(REPO / "solver")], check=True, capture_output=True)
-    version = subprocess.run([str(args.binary), "--version"], capture_output=True, text=True).stdout.strip()
-    wheel = wheel_mesh(n_radial=args.n_radial, n_circ=args.n_circ, n_axial=args.n_axial)
     workdir = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="bench_wheel_"))
     workdir.mkdir(parents=True, exist_ok=True)
+    # Run a private copy: a rebuild during the benchmark must not mix two solvers.
+    binary = workdir / "wheelsim"
+    shutil.copy2(args.binary, binary)
+    version = subprocess.run([str(binary), "--version"], capture_output=True, text=True).stdout.strip()
+    wheel = wheel_mesh(n_radial=args.n_radial, n_circ=args.n_circ, n_axial=args.n_axial)
     meshio.write(workdir / "wheel.inp", wheel.mesh, file_format="abaqus")
     print(f"{version}; wheel {wheel.n_hex} hexahedra + {wheel.n_shell} shells; DT {args.dt:g} s, "
           f"compression {args.compression:g}, settle {args.settle_time:g} s; {args.repeat} runs per scenario")
@@ -84,7 +88,7 @@ def main(argv=None):
                                       compression=args.compression, dt=args.dt))
         walls, summaries = [], []
         for k in range(args.repeat):
-            summary, log = run_once(args.binary, deck, workdir / f"{scenario}_{k}")
+            summary, log = run_once(binary, deck, workdir / f"{scenario}_{k}")
             walls.append(summary["wall_time_s"])
             summaries.append(summary)
         wall = statistics.median(walls)

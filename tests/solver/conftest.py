@@ -5,6 +5,7 @@ do not race); ``slow`` cases are skipped unless asked for.
 """
 
 import os
+import shutil
 import sys
 from pathlib import Path
 
@@ -28,20 +29,27 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(skip)
 
 
+def _private_copy(binary, tmp_path_factory):
+    """Copy the fresh build aside, so a rebuild during the session cannot mix two solvers."""
+    copy = tmp_path_factory.mktemp("bin") / binary.name
+    shutil.copy2(binary, copy)
+    return copy
+
+
 @pytest.fixture(scope="session")
-def wheelsim():
-    """Path of the solver binary, built once per test session."""
+def wheelsim(tmp_path_factory):
+    """Path of (a private copy of) the solver binary, built once per test session."""
     make_solver()
     assert BINARY.is_file(), f"make -C solver did not produce {BINARY}"
-    return BINARY
+    return _private_copy(BINARY, tmp_path_factory)
 
 
 @pytest.fixture(scope="session")
-def wheelsim_asan():
-    """Path of the AddressSanitizer/UBSan build (``make -C solver sanitize``)."""
+def wheelsim_asan(tmp_path_factory):
+    """Path of (a private copy of) the AddressSanitizer/UBSan build (``make -C solver sanitize``)."""
     make_solver("sanitize")
     assert ASAN_BINARY.is_file(), f"make -C solver sanitize did not produce {ASAN_BINARY}"
-    return ASAN_BINARY
+    return _private_copy(ASAN_BINARY, tmp_path_factory)
 
 
 @pytest.fixture

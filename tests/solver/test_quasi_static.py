@@ -56,6 +56,8 @@ def _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt, base_compression,
     with ThreadPoolExecutor(max_workers=cpu_count()) as pool:
         runs = dict(zip([j[0] for j in jobs], pool.map(lambda j: run(*j), jobs)))
     base = baseline.summary()
+    versions = {name: r.summary()["version"] for name, r in runs.items()}
+    assert set(versions.values()) == {base["version"]}, f"solver rebuilt during the comparison: {versions}"
     # The perturbations did what they say.
     half_mass = runs["half-added-mass"].summary()
     assert half_mass["added_mass"] < 0.6 * base["added_mass"], (half_mass["added_mass"], base["added_mass"])
