@@ -1,0 +1,59 @@
+"""The lateral deflection objective: its definition and a closed-form check.
+
+A thin elastic pad (h << width, nu = 0) is held by a rigid hub on its top face, pressed on the
+ground by W and dragged sideways at v_y with friction mu. Once sliding, the ground applies a
+uniform shear traction tau = mu W / A to the bottom face, so the pad is in simple shear:
+
+    lateral deflection = gamma h = tau h / G = mu W h / (G A)   (edge effects ~ h / width).
+
+``lateral_deflection`` (history.csv) is defined as the contact-force weighted mean of the
+contact nodes' lateral displacement relative to the hub's; it must equal that mean computed
+independently from ``nodes.csv`` (forces from the documented penalty law f = p A_i d_i),
+and the closed form within 15 %.
+"""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from wsharness import box_mesh, isotropic, node_table
+
+E, RHO, MU, W = 1.0e6, 1000.0, 0.3, 100.0
+SIZE = (0.2, 0.2, 0.02)
+
+
+def test_pad_lateral_deflection(case):
+    mesh = box_mesh(n=(4, 4, 2), size=SIZE)
+    body = "\n".join([
+        isotropic("M", E, 0.0, RHO).strip(),
+        "*SOLID SECTION, ELSET=SOLID, MATERIAL=M",
+        f"*HUB, NSET=ZMAX, MASS=1.0, LOAD={W:.17g}, OMEGA=0.0, VX=0.0, VY=0.01, RAMP=0.01",
+        f"*GROUND, Z=0.0, MU={MU:.17g}",
+        "*CONTACT, NSET=ZMIN",
+        "*CONTROL, SETTLE_TIME=0.05, DRIVE_TIME=0.1, DAMPING=2000.0, DRIVE_DAMPING=300.0",
+        "*OUTPUT, HISTORY_DT=0.001, NODES=YES",
+    ]) + "\n"
+    run = case(mesh, body)
+    history = run.history()
+    reported = history["lateral_deflection"].iloc[-1]
+    # Independent evaluation of the definition from the final node state.
+    nodes = node_table(run)
+    penalty = run.summary()["penalty"]
+    bottom = nodes.loc[mesh.labels("ZMIN")]
+    top = nodes.loc[mesh.labels("ZMAX")]
+    z = bottom["z0"] + bottom["uz"]
+    x0, y0 = bottom["x0"].to_numpy(), bottom["y0"].to_numpy()
+    # Tributary areas of the 4 x 4 bottom face: half an element edge on the border, a full one inside.
+    hx, hy = SIZE[0] / 4 / 2, SIZE[1] / 4 / 2
+    on_x_edge = np.isclose(x0, 0) | np.isclose(x0, SIZE[0])
+    on_y_edge = np.isclose(y0, 0) | np.isclose(y0, SIZE[1])
+    area = np.where(on_x_edge, hx, 2 * hx) * np.where(on_y_edge, hy, 2 * hy)
+    force = penalty * area * np.clip(-z.to_numpy(), 0, None)
+    assert force.sum() == pytest.approx(W, rel=0.01), "contact force is not the hub load (no gravity)"
+    weighted = np.sum(force * bottom["uy"].to_numpy()) / force.sum() - top["uy"].mean()
+    assert reported == pytest.approx(weighted, rel=1e-6, abs=1e-12), (reported, weighted)
+    expected = MU * W * SIZE[2] / (E / 2 * SIZE[0] * SIZE[1])
+    # The hub drags the pad towards +y, friction holds the bottom back: negative deflection.
+    assert reported < 0
+    assert abs(-reported / expected - 1) < 0.15, f"lateral deflection {reported:.3e} m, simple shear {-expected:.3e} m"
+    assert run.summary()["max_lateral_deflection"] == pytest.approx(abs(reported), rel=0.2)
