@@ -12,7 +12,6 @@ Contract (DESIGN.md / solver/DECK.md):
 import re
 import subprocess
 
-import numpy as np
 import pytest
 
 from wsharness import SUMMARY_KEYS, box_mesh, isotropic, run_wheelsim, write_case

@@ -13,10 +13,10 @@ and the closed form within 15 %.
 """
 
 import numpy as np
-import pandas as pd
 import pytest
 
-from wsharness import box_mesh, isotropic, node_table
+from wsharness import Mesh, box_mesh, isotropic, node_table
+from wheel_model import scenario_deck, wheel_mesh
 
 E, RHO, MU, W = 1.0e6, 1000.0, 0.3, 100.0
 SIZE = (0.2, 0.2, 0.02)
@@ -57,3 +57,35 @@ def test_pad_lateral_deflection(case):
     assert reported < 0
     assert abs(-reported / expected - 1) < 0.15, f"lateral deflection {reported:.3e} m, simple shear {-expected:.3e} m"
     assert run.summary()["max_lateral_deflection"] == pytest.approx(abs(reported), rel=0.2)
+
+
+def test_wheel_torsional_deflection_matches_its_definition(case):
+    """``torsional_deflection`` = mean over the tread (CONTACT) nodes of their rotation about
+    the spin axis through the hub centre (angle atan2(x - x_c, z - z_c), current minus
+    reference) minus the hub's own rotation (the same angle of the rigid HUB nodes)."""
+    wheel = wheel_mesh(n_radial=2, n_circ=36, n_axial=3)
+    deck = scenario_deck("maneuver", mesh_file="mesh.inp", settle_time=0.1, real_drive_time=0.2, real_ramp=0.05,
+                         compression=2.0, dt=2e-5, extra_output=", NODES=YES")
+    body = "\n".join(line for line in deck.splitlines() if not line.upper().startswith("*INCLUDE")) + "\n"
+    mesh = Mesh(wheel.mesh.points, [(c.type, c.data) for c in wheel.mesh.cells],
+                dict(wheel.mesh.cell_sets), dict(wheel.mesh.point_sets))
+    run = case(mesh, body, timeout=300)
+    history = run.history()
+    last = history.iloc[-1]
+    nodes = node_table(run)
+    centre0 = wheel.hub_centre
+    centre = np.array([last["hub_x"], last["hub_y"], last["hub_z"]])
+
+    def rotation(labels):
+        rows = nodes.loc[labels]
+        x0, z0 = rows["x0"] - centre0[0], rows["z0"] - centre0[2]
+        x, z = rows["x0"] + rows["ux"] - centre[0], rows["z0"] + rows["uz"] - centre[2]
+        return np.angle(np.exp(1j * (np.arctan2(x, z) - np.arctan2(x0, z0))))
+
+    hub_turn = rotation(mesh.labels("HUB"))
+    assert np.ptp(hub_turn) < 1e-9, "hub nodes do not turn as one rigid body"
+    assert hub_turn.mean() > 0, "positive OMEGA turns the hub about +y"
+    tread_turn = rotation(mesh.labels("TREAD")) - hub_turn.mean()
+    reported = last["torsional_deflection"]
+    assert reported == pytest.approx(tread_turn.mean(), rel=1e-6, abs=1e-12), (reported, tread_turn.mean())
+    assert abs(reported) > 1e-6, "no torsional deflection to compare"

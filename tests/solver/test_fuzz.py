@@ -13,10 +13,8 @@ import os
 import re
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
-from pathlib import Path
 
 import numpy as np
-import pytest
 
 from wsharness import Mesh, box_mesh, cpu_count, isotropic, orthotropic
 from wheel_model import scenario_deck, wheel_mesh

@@ -12,7 +12,7 @@ displacement is ramped on and the interior motion is damped out.
 import numpy as np
 import pytest
 
-from wsharness import Mesh, box_grid, isotropic, node_table, orthotropic, write_case, run_ok
+from wsharness import Mesh, box_grid, isotropic, node_table, orthotropic
 
 # Symmetric displacement gradient (small: 1e-4), all six strain components non-zero.
 GRAD = 1e-4 * np.array([[1.0, 0.4, -0.3], [0.4, -0.6, 0.2], [-0.3, 0.2, 0.8]])
