@@ -650,9 +650,12 @@ static int allFree(const wsModel *m, const int *nodes, int nen)
  * nodes would then break the step stays conventionally scaled. */
 static void selectElements(wsModel *m, const double *kNode, double lamT)
 {
-    for (int h = 0; h < m->nhex; ++h) m->hexSms[h] = m->hexScale[h] > 1.0 && allFree(m, m->hexNode + 8 * h, 8);
-    for (int k = 0; k < m->nshell; ++k) m->shSms[k] = m->shScale[k] > 1.0 && allFree(m, m->shNode + 4 * k, 4);
-    for (int k = 0; k < m->nbeam; ++k) m->bmSms[k] = m->bmScale[k] > 1.0 && allFree(m, m->bmNode + 2 * k, 2);
+    /* elements scaled by less than 2 at most double their own (small) mass:
+     * conventional scaling costs nothing there and keeps the mass solve small */
+    const double th = 2.0;
+    for (int h = 0; h < m->nhex; ++h) m->hexSms[h] = m->hexScale[h] > th && allFree(m, m->hexNode + 8 * h, 8);
+    for (int k = 0; k < m->nshell; ++k) m->shSms[k] = m->shScale[k] > th && allFree(m, m->shNode + 4 * k, 4);
+    for (int k = 0; k < m->nbeam; ++k) m->bmSms[k] = m->bmScale[k] > th && allFree(m, m->bmNode + 2 * k, 2);
     /* the deformation modes still need lambda_e / s_e + kappa <= lambda_T with
      * kappa now from the lighter nodes: raise s_e, or fall back to
      * conventional scaling when the contact spring alone takes half the step */
