@@ -15,7 +15,13 @@ from lunarwheel.cells.feasibility import check, strut_tables
 from lunarwheel.cells.homogenise import homogenise
 from lunarwheel.cells.materials import get_material
 from lunarwheel.cells.optimise import fit_cell
-from lunarwheel.cells.strain_states import extreme_states, history_sources, representative_states
+from lunarwheel.cells.strain_states import (
+    design_permutation,
+    extreme_states,
+    history_sources,
+    iter_chunks,
+    representative_states,
+)
 from lunarwheel.strain_history import write_strain_history
 
 STEEL = get_material("SS304")
@@ -115,3 +121,21 @@ def test_out_of_plane_strain_loads_honeycomb_walls():
     eps = 1.2 * STEEL.sigma_y / STEEL.E
     result = check(tab, np.array([[0, eps, 0, 0, 0, 0]]))
     assert result.yield_utilisation == pytest.approx(1.2, rel=1e-9)
+
+
+def test_cylindrical_material_axes_map_to_design_axes(tmp_path):
+    """With solver axes 1 = z (radial), 2 = x, 3 = y, a radial strain loads the z strut."""
+    strains = np.zeros((3, 4, 6))
+    strains[1, 2, 0] = 0.01  # e11: radial
+    strains[2, 1, 3] = 0.02  # g12: radial-circumferential shear = design g_zx
+    path = tmp_path / "strains.bin"
+    write_strain_history(path, [0.0, 0.1, 0.2], np.arange(4), strains)
+    axes = "1=z (radial), 2=x (circumferential), 3=y (axial)"
+    np.testing.assert_array_equal(design_permutation(axes), [1, 2, 0, 4, 5, 3])
+    states = np.vstack(list(iter_chunks(history_sources([path], axes))))
+    assert states[6, 2] == pytest.approx(0.01) and states[9, 5] == pytest.approx(0.02)
+    lat, tab = _cubic_tables()
+    only_radial = check(tab, [states[6:7]])
+    assert only_radial.yield_strut.startswith("z[")
+    with pytest.raises(ValueError, match="strain axes"):
+        design_permutation("1=r, 2=theta, 3=y")

@@ -96,7 +96,8 @@ def strain_sets(row, cells_config, root="."):
     """
     paths = [row.get("strains_maneuver"), row.get("strains_obstacle")]
     if all(isinstance(p, str) and p for p in paths):
-        full = history_sources([Path(root) / p for p in paths])
+        axes = row.get("strain_axes")
+        full = history_sources([Path(root) / p for p in paths], axes if isinstance(axes, str) else None)
         reduced = extreme_states(full, n_random=cells_config["envelope_directions"], seed=cells_config["seed"])
         return reduced, full, "histories"
     rep = cells_config["representative"]

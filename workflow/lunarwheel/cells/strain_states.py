@@ -18,14 +18,19 @@ scenarios, turned into strains by the target material's own compliance.
 
 from __future__ import annotations
 
+import re
 from itertools import product
+from pathlib import Path
 
 import numpy as np
 
 from lunarwheel.cells.elastic import compliance
 from lunarwheel.strain_history import read_strain_history
 
-__all__ = ["representative_states", "iter_chunks", "extreme_states", "history_sources"]
+__all__ = ["representative_states", "iter_chunks", "extreme_states", "history_sources", "design_permutation",
+           "PermutedHistory"]
+
+_VOIGT_PAIRS = ((0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (2, 0))
 
 
 def representative_states(target, wheel_load=490.5, contact_area=0.029, friction=0.3):
@@ -68,18 +73,80 @@ def representative_states(target, wheel_load=490.5, contact_area=0.029, friction
     return np.array(stresses) @ S.T
 
 
-def history_sources(paths):
-    """Memory-mapped strain arrays of ``strains.bin`` files, shape (n_frames, n_el, 6) each.
+def design_permutation(strain_axes=None):
+    """Columns of a solver strain row, in design order 11, 22, 33, 12, 23, 31 of x, y, z.
+
+    The solver writes strains in its material axes 1, 2, 3; the trade-off table's column
+    ``strain_axes`` says which design axis each is, e.g. ``"1=z (radial), 2=x
+    (circumferential), 3=y (axial)"`` for cylindrical material axes or ``"1=x, 2=y, 3=z"``.
+
+    Parameters
+    ----------
+    strain_axes : str, optional
+        That description; ``None`` means material axes 1, 2, 3 are x, y, z.
+
+    Returns
+    -------
+    ndarray of int, shape (6,)
+        ``design = solver[..., permutation]``.
+
+    Raises
+    ------
+    ValueError
+        If the description does not name each of x, y, z once.
+    """
+    if strain_axes is None:
+        return np.arange(6)
+    found = dict(re.findall(r"([123])\s*=\s*([xyz])", str(strain_axes)))
+    if sorted(found) != ["1", "2", "3"] or sorted(found.values()) != ["x", "y", "z"]:
+        raise ValueError(f"strain axes {strain_axes!r}: expected each of 1, 2, 3 = one of x, y, z")
+    axis_of = {design: int(material) - 1 for material, design in found.items()}  # x -> material index
+    m = [axis_of[d] for d in "xyz"]
+    perm = []
+    for i, j in _VOIGT_PAIRS:
+        a, b = m[i], m[j]
+        if a == b:
+            perm.append(a)
+        else:
+            perm.append(next(k for k, (p, q) in enumerate(_VOIGT_PAIRS) if p != q and {p, q} == {a, b}))
+    return np.array(perm)
+
+
+class PermutedHistory:
+    """A strain history whose columns are reordered into design axes on reading."""
+
+    def __init__(self, strains, permutation):
+        self.strains = strains
+        self.permutation = np.asarray(permutation)
+        self.ndim = strains.ndim
+        self.shape = strains.shape
+
+    def __getitem__(self, index):
+        return np.asarray(self.strains[index])[..., self.permutation]
+
+
+def history_sources(paths, strain_axes=None):
+    """Memory-mapped strain histories of ``strains.bin`` files in design axes.
+
+    Parameters
+    ----------
+    paths : list of path
+        Strain files, each (n_frames, n_el, 6).
+    strain_axes : str, optional
+        Material-to-design axes (see :func:`design_permutation`).
 
     Raises
     ------
     ValueError
         If a file is missing or malformed (the reader names the file).
     """
+    perm = design_permutation(strain_axes)
     sources = []
     for path in paths:
+        if not Path(path).exists():
+            raise ValueError(f"{path}: strain history not found")
         _, _, strains = read_strain_history(path)
-        sources.append(strains)
+        sources.append(strains if np.array_equal(perm, np.arange(6)) else PermutedHistory(strains, perm))
     return sources
 
 
