@@ -51,6 +51,8 @@ def parse_args(argv=None):
     parser.add_argument("--settle-time", type=float, default=0.1, help="settling time (s)")
     parser.add_argument("--maneuver-time", type=float, default=0.5, help="uncompressed maneuver drive time (s)")
     parser.add_argument("--obstacle-time", type=float, default=1.0, help="uncompressed obstacle drive time (s)")
+    parser.add_argument("--mass-scaling", choices=["SELECTIVE", "CONVENTIONAL"], default=None,
+                        help="MASS_SCALING of *CONTROL (default: the solver's)")
     parser.add_argument("--json", type=Path, help="also write the results here")
     parser.add_argument("--keep", type=Path, help="keep decks and outputs in this folder")
     return parser.parse_args(argv)
@@ -85,7 +87,8 @@ def main(argv=None):
     for scenario, real_time in (("maneuver", args.maneuver_time), ("obstacle", args.obstacle_time)):
         deck = workdir / f"{scenario}.deck"
         deck.write_text(scenario_deck(scenario, settle_time=args.settle_time, real_drive_time=real_time,
-                                      compression=args.compression, dt=args.dt))
+                                      compression=args.compression, dt=args.dt,
+                                      extra_control=f", MASS_SCALING={args.mass_scaling}" if args.mass_scaling else ""))
         walls, summaries = [], []
         for k in range(args.repeat):
             summary, log = run_once(binary, deck, workdir / f"{scenario}_{k}")

@@ -155,7 +155,7 @@ STEEL_304 = (210e9, 0.33, 7804.0)
 def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=0.001, hub_mass=10.0,
                   settle_time=0.2, real_drive_time=0.5, real_ramp=0.1, compression=1.0, dt=None,
                   penalty=None, damping=60.0, step_x=0.16, step_height=0.03, history_dt=None,
-                  extra_output=""):
+                  extra_output="", extra_control=""):
     """Deck text of one drive scenario on the wheel mesh in ``mesh_file``.
 
     Parameters
@@ -173,12 +173,14 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=
         Ground/obstacle contact penalty (Pa/m); None: the solver's default.
     damping : float
         Mass-proportional damping during settling (1/s).
+    extra_output, extra_control : str
+        Text appended to the ``*OUTPUT`` and ``*CONTROL`` lines (", NAME=value" pairs).
     """
     case = SCENARIOS[scenario]
     k = float(compression)
     ground = f"*GROUND, Z=0.0, MU={case['mu']:.17g}" + (f", PENALTY={penalty:.17g}" if penalty else "")
     control = (f"*CONTROL, SETTLE_TIME={settle_time:.17g}, DRIVE_TIME={real_drive_time / k:.17g}, DAMPING={damping:.17g}"
-               + (f", DT={dt:.17g}" if dt else ""))
+               + (f", DT={dt:.17g}" if dt else "") + extra_control)
     total = settle_time + real_drive_time / k
     lines = [
         f"** {scenario} scenario (thesis Table 6-1), drive compressed {k:g} times",
