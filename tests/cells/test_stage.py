@@ -96,3 +96,18 @@ def test_bad_config_is_one_line(tmp_path, capsys):
     assert main(["optimise", "--config", str(config), "--output", str(tmp_path / "x.parquet")]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "cells.t_min" in err
+
+
+def test_graded_tradeoffs_give_one_target_per_layer(tmp_path):
+    base = thesis_tradeoffs().iloc[:2]
+    graded = base[["tradeoff"]].copy()
+    for layer in (1, 2):
+        for column in ("rho_rel", "E_xx", "E_yy", "E_zz", "G_xy", "G_yz", "G_zx", "nu_xy", "nu_yz", "nu_zx"):
+            graded[f"{column}_L{layer}"] = base[column].to_numpy() * (1.0 if layer == 1 else 2.0 if column[0] in "EG" else 1.0)
+    graded["strains_maneuver"] = None
+    graded["strains_obstacle"] = None
+    path = tmp_path / "tradeoffs.parquet"
+    graded.to_parquet(path)
+    targets = load_targets({"targets": "campaign"}, path)
+    assert list(targets["tradeoff"]) == ["ML/L1", "ML/L2", "MA/L1", "MA/L2"]
+    assert targets.loc[1, "E_zz"] == pytest.approx(2 * base.iloc[0]["E_zz"])

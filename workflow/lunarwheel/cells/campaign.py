@@ -55,12 +55,30 @@ def load_targets(cells_config, tradeoffs_path=None):
         return table
     if tradeoffs_path is None:
         raise ValueError("cells: targets is 'campaign' but no tradeoffs.parquet was given")
-    table = pd.read_parquet(tradeoffs_path)
+    table = _per_layer(pd.read_parquet(tradeoffs_path))
     needed = list(_TARGET_COLUMNS) + ["strains_maneuver", "strains_obstacle"]
     missing = [c for c in needed if c not in table.columns]
     if missing:
         raise ValueError(f"{tradeoffs_path}: missing column(s) {missing}")
     return table
+
+
+def _per_layer(table):
+    """Graded wheels (columns ``E_xx_L1``..): one target row per layer, ``tradeoff`` ``ML/L1``.
+
+    The layers share the trade-off's strain histories (all elements, a conservative set).
+    """
+    if "E_xx" in table.columns or "E_xx_L1" not in table.columns:
+        return table
+    layers = sorted({int(c.rsplit("_L", 1)[1]) for c in table.columns if c.startswith("E_xx_L")})
+    rows = []
+    for _, row in table.iterrows():
+        for layer in layers:
+            out = {k: v for k, v in row.items() if not any(k == f"{n}_L{m}" for n in _TARGET_COLUMNS[1:] for m in layers)}
+            out.update({n: row[f"{n}_L{layer}"] for n in _TARGET_COLUMNS[1:]})
+            out["tradeoff"] = f"{row['tradeoff']}/L{layer}"
+            rows.append(out)
+    return pd.DataFrame(rows)
 
 
 def cell_size_max(cells_config, targets_json=None):
@@ -100,6 +118,8 @@ def strain_sets(row, cells_config, root="."):
         full = history_sources([Path(root) / p for p in paths], axes if isinstance(axes, str) else None)
         reduced = extreme_states(full, n_random=cells_config["envelope_directions"], seed=cells_config["seed"])
         return reduced, full, "histories"
+    if cells_config["targets"] == "campaign":
+        log.warning("cells: trade-off %s has no strain histories; using the representative envelope", row["tradeoff"])
     rep = cells_config["representative"]
     target = {k: float(row[k]) for k in PROPERTIES}
     states = representative_states(target, rep["wheel_load"], rep["contact_area"], rep["friction"])
