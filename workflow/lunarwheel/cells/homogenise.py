@@ -183,7 +183,7 @@ def homogenise(lattice, E, nu, timoshenko=False, polar_torsion=False):
     for blk in range(4):
         T[:, 3 * blk:3 * blk + 3, 3 * blk:3 * blk + 3] = R
     k_loc = local_stiffness(L, E, G, sec, timoshenko)
-    k_glob = np.einsum("nji,njk,nkl->nil", T, k_loc, T)
+    k_glob = np.matmul(np.matmul(T.transpose(0, 2, 1), k_loc), T)  # T^T k T, batched
 
     n_nodes = len(lattice.nodes)
     dofs = np.concatenate([6 * lattice.ends[:, :1] + np.arange(6), 6 * lattice.ends[:, 1:] + np.arange(6)], axis=1)
@@ -208,10 +208,10 @@ def homogenise(lattice, E, nu, timoshenko=False, polar_torsion=False):
     cols = np.broadcast_to(local[:, None, :], k_glob.shape)
     mask = keep[:, :, None] & keep[:, None, :]
     K_uu = sp.coo_matrix((k_glob[mask], (rows[mask], cols[mask])), shape=(active.size, active.size)).tocsc()
-    kG = np.einsum("nij,njk->nik", k_glob, G_e)  # (n, 12, ncomp)
+    kG = np.matmul(k_glob, G_e)  # (n, 12, ncomp)
     K_ue = np.zeros((active.size, len(strains)))
     np.add.at(K_ue, local[keep], kG[keep])
-    K_ee = np.einsum("nji,njk->ik", G_e, kG)
+    K_ee = np.matmul(G_e.transpose(0, 2, 1), kG).sum(axis=0)
 
     try:
         lu = spla.splu(K_uu)
@@ -229,7 +229,7 @@ def homogenise(lattice, E, nu, timoshenko=False, polar_torsion=False):
     U_full[:-1] = U
     d = U_full[np.where(keep, local, active.size)]  # (n, 12, ncomp), zeros on fixed DOFs
     d = d + G_e
-    d_loc = np.einsum("nij,njc->nic", T, d)
-    f_loc = np.einsum("nij,njc->cni", k_loc, d_loc)
+    d_loc = np.matmul(T, d)
+    f_loc = np.matmul(k_loc, d_loc).transpose(2, 0, 1)
     rho = float(np.sum(sec["A"] * L) / V)
     return Homogenised(C=C, components=components, end_forces=f_loc, relative_density=rho, volume=V)
