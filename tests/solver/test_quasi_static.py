@@ -37,7 +37,7 @@ def _variants(base_dt, base_compression):
 
 
 def _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt, base_compression, settle_time, timeout,
-                 real_drive_time=0.3):
+                 real_drive_time, real_ramp):
     mesh_file = tmp_path / "wheel.inp"
     wheel.mesh.write(mesh_file, file_format="abaqus")
     variants = _variants(base_dt, base_compression)
@@ -47,7 +47,7 @@ def _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt, base_compression,
         options.pop("penalty", None)
         deck = tmp_path / f"{name}.deck"
         deck.write_text(scenario_deck(scenario, settle_time=settle_time, penalty=penalty,
-                                      real_drive_time=real_drive_time, real_ramp=0.1, **options))
+                                      real_drive_time=real_drive_time, real_ramp=real_ramp, **options))
         return run_ok(wheelsim, deck, outdir=tmp_path / name, timeout=timeout)
 
     baseline = run("baseline")
@@ -73,21 +73,22 @@ def _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt, base_compression,
     assert not bad, f"{scenario}: objectives moved by 5 % or more: {bad} (all: {report}, baseline {base})"
 
 
-# Baseline devices: mass scaling to DT = 1e-5 s (added mass ~1/3 of the wheel's on the coarse
-# mesh, whose stable step is 8.4e-6 s), the drive run at half the Table 6-1 rates over twice
-# the time (compression 0.5; the 0.1 s real ramp becomes 0.2 s), the default penalty; 0.2 s
-# of settling, 0.3 s of (real) drive. Faster drives (compression >= 1), DT >= 2e-5, or a
-# shorter settle/drive move max lateral and max torsional deflection by 10-35 % on this
-# wheel: transients dominate the maxima.
+# Baseline devices: the solver's (selective) mass scaling to DT = 5e-5 s (stable step 8.4e-6 s;
+# added mass about 29 times the wheel's, on deformation modes only), the drive at half the
+# Table 6-1 rates over twice the time (compression 0.5) with a 0.3 s real ramp (0.6 s
+# run) and 0.5 s of real drive, 0.2 s of settling, the default penalty. Measured on this
+# wheel: with a 0.1 s real ramp, or at full rate (compression 1), max lateral deflection
+# moves by 7-17 % and max torsional deflection by 11-23 % when the rates are halved again:
+# the ramp transient sets the maxima.
 def test_coarse_wheel_maneuver_is_quasi_static(wheelsim, tmp_path):
     wheel = wheel_mesh(n_radial=2, n_circ=36, n_axial=3)
-    _sensitivity(wheelsim, tmp_path, "maneuver", wheel, base_dt=1e-5, base_compression=0.5, settle_time=0.2,
-                 timeout=900, real_drive_time=0.3)
+    _sensitivity(wheelsim, tmp_path, "maneuver", wheel, base_dt=5e-5, base_compression=0.5, settle_time=0.2,
+                 timeout=900, real_drive_time=0.5, real_ramp=0.3)
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("scenario", ["maneuver", "obstacle"])
 def test_thesis_wheel_is_quasi_static(wheelsim, tmp_path, scenario):
     wheel = wheel_mesh(n_radial=2, n_circ=86, n_axial=10)
-    _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt=5e-6, base_compression=0.5, settle_time=0.2,
-                 timeout=7200, real_drive_time=0.5 if scenario == "maneuver" else 1.6)
+    _sensitivity(wheelsim, tmp_path, scenario, wheel, base_dt=2e-5, base_compression=0.5, settle_time=0.2,
+                 timeout=7200, real_drive_time=0.5 if scenario == "maneuver" else 1.6, real_ramp=0.3)
