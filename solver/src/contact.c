@@ -135,6 +135,10 @@ wsStatus wsContact_Setup(wsModel *m)
                 p = q > 0.0 ? 10.0 * q : 1e9;
             }
         }
+        /* cap: at 1e11 Pa/m a contact pressure of 100 kPa penetrates 1 um, far
+         * below any deformation of interest; stiffer springs only excite
+         * friction flutter of stiff (steel) bodies sliding on the ground */
+        if (p > 1e11) p = 1e11;
         c->penalty = p;
     }
     /* nodes without a face (beam ends) get the mean area for their spring only */
@@ -156,15 +160,23 @@ wsStatus wsContact_Setup(wsModel *m)
         meanA = nb ? pow(L / nb, 2.0) : 1e-4;
     }
     for (int q = 0; q < c->n; ++q) c->k[q] = p * (c->area[q] > 0.0 ? c->area[q] : meanA);
+    c->cn = wsAlloc((size_t)c->n, sizeof(double));
+    c->fd = wsAlloc((size_t)c->n * 3, sizeof(double));
     wsFree(slot);
     return ws_ok;
 }
 
 /* One rigid face: normal n (unit), penetration pen > 0, stick spring s (3). */
-static double faceForce(double k, double mu, const double n[3], double pen, const double v[3],
-                        double s[3], double dt, double f[3], double *elastic, double *dissipated)
+static double faceForce(double k, double cn, double mu, const double n[3], double pen, const double v[3],
+                        double s[3], double dt, double f[3], double *elastic, double *dissipated, double damped[3])
 {
-    double fn = k * pen;
+    /* normal: penalty k pen plus a viscous part cn * (approach speed), never
+     * pulling; the viscous part stops contact chatter of light stiff nodes */
+    double approach = -wsDot3(v, n);
+    double fn = k * pen + cn * approach;
+    if (fn < 0.0) fn = 0.0;
+    /* the viscous part, booked as dissipation with the mid-step velocity */
+    for (int j = 0; j < 3; ++j) damped[j] += (fn - k * pen) * n[j];
     /* tangential velocity and stick spring kept in the tangent plane */
     double vn = wsDot3(v, n), sn = wsDot3(s, n);
     double st[3];
@@ -179,6 +191,14 @@ static double faceForce(double k, double mu, const double n[3], double pen, cons
             ft[j] *= r;
             st[j] *= r;
         }
+    } else {
+        /* stick: the same viscous ratio as the normal direction damps the
+         * tangential vibration of a stuck node (friction flutter of stiff
+         * contacts); still bounded by the cone */
+        for (int j = 0; j < 3; ++j) ft[j] -= cn * (v[j] - vn * n[j]);
+        double fv = wsNorm3(ft);
+        if (fv > lim && fv > 0.0)
+            for (int j = 0; j < 3; ++j) ft[j] *= lim / fv;
     }
     /* dissipation = work put into the tangential spring by the node's
      * tangential motion minus the change of its stored energy */
@@ -201,6 +221,13 @@ static void releaseSpring(double k, double s[3], double *dissipated)
     s[0] = s[1] = s[2] = 0.0;
 }
 
+void wsContact_SetDamping(wsModel *m)
+{
+    /* c_n = 2 zeta sqrt(k m) with the node's translational mass */
+    wsContact *c = &m->contact;
+    for (int q = 0; q < c->n; ++q) c->cn[q] = 2.0 * c->dampingRatio * sqrt(c->k[q] * m->mass[c->node[q]]);
+}
+
 void wsContact_Apply(wsModel *m, double dt)
 {
     wsContact *c = &m->contact;
@@ -211,11 +238,13 @@ void wsContact_Apply(wsModel *m, double dt)
         int i = c->node[q];
         double v[3] = {m->vx[i], m->vy[i], m->vz[i]};
         double f[3], fnTot = 0.0, k = c->k[q];
+        double *damped = c->fd + 3 * q;
+        damped[0] = damped[1] = damped[2] = 0.0;
         /* ground plane z = Z */
         double pen = Z - m->z[i];
         if (pen > 0.0) {
             const double n[3] = {0, 0, 1};
-            fnTot += faceForce(k, c->mu, n, pen, v, c->sg + 3 * q, dt, f, &elastic, &diss);
+            fnTot += faceForce(k, c->cn[q], c->mu, n, pen, v, c->sg + 3 * q, dt, f, &elastic, &diss, damped);
             for (int j = 0; j < 3; ++j) ftot[j] += f[j];
             m->fix[i] += f[0];
             m->fiy[i] += f[1];
@@ -232,7 +261,7 @@ void wsContact_Apply(wsModel *m, double dt)
                 double nTop[3] = {0, 0, 1}, nFront[3] = {-1, 0, 0};
                 const double *n = top <= front ? nTop : nFront;
                 double p2 = top <= front ? top : front;
-                fnTot += faceForce(k, c->obsMu, n, p2, v, c->so + 3 * q, dt, f, &elastic, &diss);
+                fnTot += faceForce(k, c->cn[q], c->obsMu, n, p2, v, c->so + 3 * q, dt, f, &elastic, &diss, damped);
                 for (int j = 0; j < 3; ++j) ftot[j] += f[j];
                 m->fix[i] += f[0];
                 m->fiy[i] += f[1];

@@ -9,5 +9,7 @@ wsStatus wsContact_Setup(wsModel *m);
 /* Add contact forces at the current positions (velocities at n-1/2) to the
  * nodal forces; updates the stick springs, energies and contact area. */
 void wsContact_Apply(wsModel *m, double dt);
+/* Normal contact damping coefficients, once the masses are final. */
+void wsContact_SetDamping(wsModel *m);
 
 #endif

@@ -500,6 +500,13 @@ static void energies(wsModel *m, wsWork *w, double dtv, int first)
         h->fy = hubF[1] + h->mass * a[1];
         h->torque = hubT + h->inertia * alpha;
     }
+    /* viscous contact force: dissipation with the mid-step velocity */
+    for (int q = 0; q < m->contact.n; ++q) {
+        int i = m->contact.node[q];
+        const double *fd = m->contact.fd + 3 * q;
+        double vm[3] = {0.5 * (w->vox[i] + m->vx[i]), 0.5 * (w->voy[i] + m->vy[i]), 0.5 * (w->voz[i] + m->vz[i])};
+        damp -= dw * wsDot3(fd, vm);
+    }
     m->ke = ke;
     /* the first step's increments (t = 0 to dt/2) are booked after row t = 0 */
     if (first) {
@@ -571,6 +578,7 @@ wsStatus wsModel_Step(wsModel *m, wsWork *w)
     energies(m, w, dtv, first);
     m->ce = m->contact.elasticEnergy;
     m->fricE = m->contact.frictionDissipated;
+
     double t4 = wsWallClock();
     m->prof.contact += t1 - t0;
     m->prof.accel += t2 - t1;

@@ -161,13 +161,14 @@ static wsStatus readContactCards(wsModel *m)
     const wsCard *c = findSingle(d, "CONTACT", &s);
     if (s) return s;
     if (g) {
-        const char *const allowed[] = {"Z", "MU", "PENALTY", NULL};
+        const char *const allowed[] = {"Z", "MU", "PENALTY", "DAMPING_RATIO", NULL};
         if ((s = wsCard_Allow(d, g, allowed))) return s;
         if ((s = wsCard_NoData(d, g))) return s;
         if ((s = wsCard_Double(d, g, "Z", 0, 0.0, -1e6, 1e6, 0, &k->groundZ))) return s;
         if ((s = wsCard_Double(d, g, "MU", 0, 0.0, 0.0, 10.0, 0, &k->mu))) return s;
         if ((s = wsCard_Double(d, g, "PENALTY", 0, 0.0, 0.0, 1e30, 1, &k->penalty))) return s;
         if (!wsCard_Find(g, "PENALTY")) k->penalty = 0.0;
+        if ((s = wsCard_Double(d, g, "DAMPING_RATIO", 0, 0.2, 0.0, 1.0, 0, &k->dampingRatio))) return s;
         k->groundPresent = 1;
     }
     if (o) {
@@ -737,7 +738,9 @@ static void buildSelective(wsModel *m)
 static void setupTimeStep(wsModel *m)
 {
     double *kNode = wsAlloc((size_t)m->nn, sizeof(double));
-    double factor = m->contact.obstacle ? 2.0 : 1.0;
+    /* the contact springs count 4 times (omega_c dt <= 0.9 at SAFETY 0.9):
+     * a node starting to touch then gains little energy (no chatter) */
+    double factor = 4.0 * (m->contact.obstacle ? 2.0 : 1.0);
     for (int c = 0; c < m->contact.n; ++c) kNode[m->contact.node[c]] = factor * m->contact.k[c];
     double safety = m->control.safety;
     assembleMasses(m, 1);
@@ -944,6 +947,7 @@ wsStatus wsModel_Build(wsModel *m, wsError *err)
     }
     if ((s = wsContact_Setup(m))) goto done;
     setupTimeStep(m);
+    if (m->contact.present) wsContact_SetDamping(m);
     if ((s = applyInitialVelocity(m))) goto done;
 done:
     wsFree(sec);

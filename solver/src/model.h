@@ -50,6 +50,9 @@ typedef struct wsContact {
     double *k;        /* penalty stiffness, N/m */
     double *sg, *so;  /* stick springs (3 per node) ground, obstacle */
     double *fn;       /* normal force of the last step (N) */
+    double *cn;       /* normal damping coefficient (N s/m) */
+    double *fd;       /* viscous part of the normal force of the last step (3 per node) */
+    double dampingRatio, dampingDissipated;
     int groundPresent;
     double groundZ, mu, penalty;
     int obstacle;
@@ -134,7 +137,7 @@ struct wsModel {
     long steps, nStepsPlanned;
     double t;
     /* energies */
-    double ke, ie, ce, fricE, dampE, work, workAbs, e0, energyRef, energyError, energyFloor;
+    double ke, ie, ce, fricE, dampE, contactDampE, work, workAbs, e0, energyRef, energyError, energyFloor;
     double pendingWork, pendingDamp, pendingAbs; /* first half step, booked after row 0 */
     /* objectives over the drive phase */
     double maxLat, maxTors, sumArea2, sumTorque, sumFx, sumFy;

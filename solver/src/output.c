@@ -125,7 +125,7 @@ void wsOutput_History(wsOutputFiles *o, const wsModel *m)
             m->t, wsModel_Phase(m, m->t), m->contact.areaInContact, m->lateral, m->torsional,
             m->hubPosN[0], m->hubPosN[1], m->hubPosN[2], h->present ? h->fx : 0.0, h->present ? h->fy : 0.0,
             h->present ? h->fz : 0.0, h->present ? h->torque : 0.0, m->ke, m->ie, m->ce, m->fricE,
-            m->work, m->dampE);
+            m->work, m->dampE + m->contactDampE);
     fprintf(o->extra, "%.10g,%.10g,%.10g,%.10g\n", m->t, m->contact.force[0], m->contact.force[1], m->contact.force[2]);
     if (o->watch) {
         const wsSet *s = &m->mesh.sets[m->output.watchSet];

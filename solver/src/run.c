@@ -51,7 +51,7 @@ void wsDestroyModel(wsModel *m)
                  m->shMass, m->shLam, m->shScale, m->shEnergy, m->shLen, m->bmElem, m->bmNode, m->bmMat,
                  m->bmK, m->bmE0, m->bmL0, m->bmArea, m->bmMass, m->bmLam, m->bmScale, m->bmEnergy, m->bc,
                  m->load, m->contact.node, m->contact.area, m->contact.k, m->contact.sg, m->contact.so,
-                 m->contact.fn, m->hexSms, m->shSms, m->bmSms, m->smsStart, m->smsLocal, m->smsGlobal, m->smsOf, m->smsMu, m->smsMass, m->smsDiag};
+                 m->contact.fn, m->contact.cn, m->contact.fd, m->hexSms, m->shSms, m->bmSms, m->smsStart, m->smsLocal, m->smsGlobal, m->smsOf, m->smsMu, m->smsMass, m->smsDiag};
     for (size_t i = 0; i < sizeof p / sizeof p[0]; ++i) wsFree(p[i]);
     wsFree(m);
 }
@@ -92,13 +92,13 @@ static void accumulate(wsModel *m, int last)
 
 static int checkEnergy(wsModel *m, long n)
 {
-    double total = m->ke + m->ie + m->ce + m->fricE + m->dampE - m->work;
+    double total = m->ke + m->ie + m->ce + m->fricE + m->dampE + m->contactDampE - m->work;
     if (!isfinite(total) || !isfinite(m->hubPosN[2])) {
         snprintf(m->failReason, sizeof m->failReason, "NaN or infinite value in the solution at step %ld (t = %.6g s)", n, m->t);
         return 1;
     }
     if (n == 0) m->e0 = total;
-    m->energyRef = fmax(m->energyRef, fmax(fmax(m->ke, m->ie), fmax(fabs(m->work), m->dampE + m->fricE)));
+    m->energyRef = fmax(m->energyRef, fmax(fmax(m->ke, m->ie), fmax(fabs(m->work), m->dampE + m->fricE + m->contactDampE)));
     m->energyError = m->energyRef > 0.0 ? fabs(total - m->e0) / m->energyRef : 0.0;
     /* runaway: the error is large even against all the energy that flowed in
      * and out through loads and supports (start-up transients of a stiff
