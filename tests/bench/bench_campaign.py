@@ -19,6 +19,9 @@ from __future__ import annotations
 import argparse
 import contextlib
 import io
+import json
+import os
+import resource
 import shutil
 import subprocess
 import sys
@@ -34,13 +37,25 @@ from campaign_helpers import ROOT, environment, make_workflow, snakemake_command
 SOLVER = ROOT / "solver" / "build" / "wheelsim"
 
 
-def _timed(folder: Path, cores: int, *targets: str) -> float:
-    start = time.perf_counter()
+def _cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def _timed(folder: Path, cores: int, *targets: str, cpu: dict | None = None) -> float:
+    start, cpu_start = time.perf_counter(), _cpu()
     done = subprocess.run(snakemake_command(cores, *targets), cwd=folder, env=environment(),
                           capture_output=True, text=True)
     if done.returncode != 0:
         raise SystemExit(f"snakemake failed in {folder}:\n{done.stderr[-3000:]}")
+    if cpu is not None:
+        cpu["cpu"] = _cpu() - cpu_start
     return time.perf_counter() - start
+
+
+def _evaluation_time(folder: Path, records) -> float:
+    """Sum of the evaluations' own wall times (s), from their records."""
+    return sum(json.loads((folder / r).read_text()).get("wall_time_s") or 0.0 for r in records)
 
 
 def _prepared_generation(root: Path, component: dict) -> tuple[Path, list[str]]:
@@ -60,12 +75,16 @@ def _prepared_generation(root: Path, component: dict) -> tuple[Path, list[str]]:
 
 def _batch(root: Path, component: dict, cores_list) -> dict:
     prepared, records = _prepared_generation(root, component)
-    times = {}
+    times, cpu, concurrency = {}, {}, {}
     for cores in cores_list:
         copy = root / f"cores{cores}"
         shutil.copytree(prepared, copy)
-        times[cores] = _timed(copy, cores, *records)
-    return {"times": times, "n": len(records)}
+        used = {}
+        times[cores] = _timed(copy, cores, *records, cpu=used)
+        cpu[cores] = used["cpu"]
+        # Evaluations running at once on average: independent of how loaded the machine is.
+        concurrency[cores] = _evaluation_time(copy, records) / times[cores]
+    return {"times": times, "cpu": cpu, "concurrency": concurrency, "n": len(records)}
 
 
 def bench_speedup(root: Path) -> None:
@@ -74,16 +93,19 @@ def bench_speedup(root: Path) -> None:
                  "algorithm": {"population": 10, "evaluations": 10, "seed": 1}}
     result = _batch(root / "speedup", component, (1, 2))
     t1, t2 = result["times"][1], result["times"][2]
+    c1, c2 = result["concurrency"][1], result["concurrency"][2]
     print(f"speed-up: {result['n']} wheelsim evaluations: --cores 1 {t1:.1f} s, --cores 2 {t2:.1f} s, "
-          f"ratio {t1 / t2:.2f}")
+          f"ratio {t1 / t2:.2f}; evaluations running at once {c1:.2f} and {c2:.2f}; "
+          f"CPU {result['cpu'][1]:.1f} s and {result['cpu'][2]:.1f} s; load average {os.getloadavg()[0]:.1f}")
 
 
 def bench_overhead(root: Path) -> None:
     component = {"evaluator": "zdt1", "algorithm": {"population": 20, "evaluations": 20, "seed": 1}}
     result = _batch(root / "overhead", component, (1,))
     t1 = result["times"][1]
-    print(f"overhead: {result['n']} ZDT1 evaluation jobs with --cores 1: {t1:.1f} s, "
-          f"{t1 / result['n']:.2f} s per evaluation job")
+    print(f"overhead: {result['n']} ZDT1 evaluation jobs with --cores 1: {t1:.1f} s wall, "
+          f"{t1 / result['n']:.2f} s wall and {result['cpu'][1] / result['n']:.2f} s CPU per evaluation job; "
+          f"load average {os.getloadavg()[0]:.1f}")
 
 
 def bench_scale(root: Path) -> None:

@@ -59,3 +59,17 @@ def test_deck_text_has_every_block():
     assert "STRAINS=YES" in deck and "AXES=CYLINDRICAL" in deck and info["sha256"] in deck
     maneuver = deck_text(settings, physical, "maneuver", "../../mesh/mesh.inp", info)
     assert "*OBSTACLE" not in maneuver and "VY=0.3" in maneuver and "STRAINS" not in maneuver
+
+
+def test_graded_deck_has_one_material_per_layer():
+    settings = component_settings({"layers": 6, "mesh": {"radial": 6}})
+    x = np.linspace(0.05, 0.95, 60)
+    physical = to_physical(x, settings["design_space"], 6)
+    info = {"geometry": {"D_w": 0.61, "ground_gap": 0.0005}, "sha256": "cd" * 32}
+    deck = deck_text(settings, physical, "maneuver", "../../mesh/mesh.inp", info)
+    for layer in range(1, 7):
+        assert f"*MATERIAL, NAME=CORE_L{layer}, TYPE=ORTHOTROPIC" in deck
+        assert f"*SOLID SECTION, ELSET=CORE_L{layer}, MATERIAL=CORE_L{layer}" in deck
+    lines = deck.splitlines()
+    density_l6 = float(lines[lines.index("*MATERIAL, NAME=CORE_L6, TYPE=ORTHOTROPIC") + 1].split(",")[-1])
+    assert density_l6 == pytest.approx(physical["rho_rel_L6"] * settings["base_density"])
