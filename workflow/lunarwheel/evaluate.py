@@ -126,6 +126,9 @@ def _run_zdt1(x: np.ndarray) -> dict:
 def _run_wheelsim(solver: str, workdir: Path, timeout: float) -> dict:
     """Run wheelsim on ``workdir/deck.inp``; the result's status, reason and summary."""
     stderr_path = workdir / "wheelsim.stderr"
+    # The run's working folder is the evaluation folder: a relative solver path is the
+    # project's, so resolve it first.
+    solver = os.path.abspath(solver)
     with open(stderr_path, "wb") as stderr:
         try:
             process = subprocess.Popen(
