@@ -13,8 +13,10 @@ import pytest
 from wsharness import box_mesh, isotropic
 
 
-# Penalty None: the solver's default (p = E_c / L_c); 0.1: the setting DECK.md recommends for
-# impact-dominated decks (p = 0.1 E_c / L_c; here E_c = 1 MPa, L_c = 0.0367 m mean edge).
+# Penalty None: the solver's defaults (penalty and normal contact damping, whose dissipation
+# must then be in damping_energy); otherwise the setting DECK.md recommends for impacts
+# (p = 0.1 E_c / L_c; here E_c = 1 MPa, L_c = 0.0367 m mean edge) without contact damping,
+# i.e. a truly elastic impact.
 @pytest.mark.parametrize("penalty", [None, 0.1 * 1.0e6 / ((0.1 / 3 + 0.1 / 3 + 0.05 / 2) / 3)], ids=["default-penalty", "impact-penalty"])
 @pytest.mark.parametrize("mu, vx", [(0.0, 0.0), (0.3, 0.5)], ids=["normal", "oblique-friction"])
 def test_impact_conserves_energy(case, mu, vx, penalty):
@@ -28,7 +30,8 @@ def test_impact_conserves_energy(case, mu, vx, penalty):
     body = (
         isotropic("M", e, nu, rho)
         + "*SOLID SECTION, ELSET=SOLID, MATERIAL=M\n"
-        + f"*GROUND, Z=0.0, MU={mu:.17g}" + (f", PENALTY={penalty:.17g}" if penalty else "") + "\n*CONTACT, NSET=ZMIN\n"
+        + f"*GROUND, Z=0.0, MU={mu:.17g}" + (f", PENALTY={penalty:.17g}, DAMPING_RATIO=0.0" if penalty else "")
+        + "\n*CONTACT, NSET=ZMIN\n"
         + f"*INITIAL VELOCITY, NSET=ALL, VX={vx:.17g}, VZ={vz:.17g}\n"
         + f"*CONTROL, SETTLE_TIME=0.0, DRIVE_TIME={duration:.17g}\n"
         + f"*OUTPUT, HISTORY_DT={duration / 500:.17g}\n"

@@ -2,7 +2,8 @@
 
 1. Bar impact on the front face: an elastic bar of length L moving at v0 along +x hits a
    rigid wall end-on (no friction, no gravity). Exact (1D wave theory, nu = 0): the contact
-   lasts 2 L / c, c = sqrt(E / rho), after which the bar leaves at -v0 (elastic rebound).
+   lasts 2 L / c, c = sqrt(E / rho), after which the bar leaves at -v0 (elastic rebound;
+   the solver's normal contact damping is switched off, DAMPING_RATIO=0, for that).
 2. Resting on the top face: a block placed on the top of the step carries its weight there:
    the total contact force equals m g within 0.5 %, and the block rests at z = Z + HEIGHT.
 """
@@ -28,7 +29,7 @@ def test_bar_rebounds_from_front_face(case):
     body = "\n".join([
         isotropic("M", E, 0.0, RHO).strip(),
         "*SOLID SECTION, ELSET=SOLID, MATERIAL=M",
-        "*GROUND, Z=0.0, MU=0.0",
+        "*GROUND, Z=0.0, MU=0.0, DAMPING_RATIO=0.0",
         "*OBSTACLE, X=0.0, HEIGHT=0.1",
         "*CONTACT, NSET=XMAX",
         f"*INITIAL VELOCITY, NSET=ALL, VX={v0:.17g}",
