@@ -168,7 +168,7 @@ static wsStatus readContactCards(wsModel *m)
         if ((s = wsCard_Double(d, g, "MU", 0, 0.0, 0.0, 10.0, 0, &k->mu))) return s;
         if ((s = wsCard_Double(d, g, "PENALTY", 0, 0.0, 0.0, 1e30, 1, &k->penalty))) return s;
         if (!wsCard_Find(g, "PENALTY")) k->penalty = 0.0;
-        if ((s = wsCard_Double(d, g, "DAMPING_RATIO", 0, 0.2, 0.0, 1.0, 0, &k->dampingRatio))) return s;
+        if ((s = wsCard_Double(d, g, "DAMPING_RATIO", 0, 0.0, 0.0, 1.0, 0, &k->dampingRatio))) return s;
         k->groundPresent = 1;
     }
     if (o) {

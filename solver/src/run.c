@@ -33,7 +33,7 @@ wsStatus wsCreateModel(const char *deckPath, wsModel **out, wsError *err)
     s = wsModel_Build(m, err);
     if (s) return s;
     wsHub_Setup(m);
-    m->cgTol = 1e-5;
+    m->cgTol = 1e-3;
     return ws_ok;
 }
 
