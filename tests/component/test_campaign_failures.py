@@ -8,8 +8,7 @@ never give it an objective value; inadmissible designs (compliance not positive 
 are recorded without any solver run.
 """
 
-import json
-import sys
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -26,13 +25,15 @@ def test_failed_runs_are_recorded_and_the_campaign_finishes(tmp_path):
         "campaign": "failures",
         "component": {
             "evaluator": "wheelsim",
-            "solver": str(FAKE),
             "mesh": {"radial": 1, "circumferential": 8, "axial": 1},
             "simulation": {"timeout": 2.0},
             "algorithm": {"population": 6, "evaluations": 12, "seed": SEED},
         },
     }
     folder = make_workflow(tmp_path / "wf", config)
+    # At the default, relative solver path (solver/build/wheelsim of the project folder).
+    (folder / "solver" / "build").mkdir(parents=True)
+    shutil.copy(FAKE, folder / "solver" / "build" / "wheelsim")
     run_snakemake(folder, 2, archive_target(config))
     archive = pd.read_parquet(folder / "results" / "failures" / "component" / "archive.parquet")
     assert len(archive) == 12
