@@ -162,13 +162,15 @@ wsStatus wsContact_Setup(wsModel *m)
     for (int q = 0; q < c->n; ++q) c->k[q] = p * (c->area[q] > 0.0 ? c->area[q] : meanA);
     c->cn = wsAlloc((size_t)c->n, sizeof(double));
     c->fd = wsAlloc((size_t)c->n * 3, sizeof(double));
+    c->ft = wsAlloc((size_t)c->n * 3, sizeof(double));
     wsFree(slot);
     return ws_ok;
 }
 
 /* One rigid face: normal n (unit), penetration pen > 0, stick spring s (3). */
 static double faceForce(double k, double cn, double mu, const double n[3], double pen, const double v[3],
-                        double s[3], double dt, double f[3], double *elastic, double *dissipated, double damped[3])
+                        double s[3], double dt, double f[3], double *elastic, double *dSpring, double damped[3],
+                        double tang[3])
 {
     /* normal: penalty k pen plus a viscous part cn * (approach speed), never
      * pulling; the viscous part stops contact chatter of light stiff nodes */
@@ -200,12 +202,12 @@ static double faceForce(double k, double cn, double mu, const double n[3], doubl
         if (fv > lim && fv > 0.0)
             for (int j = 0; j < 3; ++j) ft[j] *= lim / fv;
     }
-    /* dissipation = work put into the tangential spring by the node's
-     * tangential motion minus the change of its stored energy */
-    double work = 0.0;
-    for (int j = 0; j < 3; ++j) work -= ft[j] * dt * (v[j] - vn * n[j]);
+    /* friction dissipation = work of the tangential force (booked with the
+     * mid-step velocity after the update) minus the change of the stick
+     * spring's stored energy */
     double eNew = 0.5 * k * wsDot3(st, st);
-    *dissipated += work - (eNew - eOld);
+    *dSpring += eNew - eOld;
+    for (int j = 0; j < 3; ++j) tang[j] += ft[j];
     for (int j = 0; j < 3; ++j) {
         s[j] = st[j];
         f[j] = fn * n[j] + ft[j];
@@ -214,10 +216,10 @@ static double faceForce(double k, double cn, double mu, const double n[3], doubl
     return fn;
 }
 
-static void releaseSpring(double k, double s[3], double *dissipated)
+static void releaseSpring(double k, double s[3], double *dSpring)
 {
-    double e = 0.5 * k * wsDot3(s, s);
-    if (e > 0.0) *dissipated += e;
+    /* a node leaving the surface loses its stick energy (dissipated) */
+    *dSpring -= 0.5 * k * wsDot3(s, s);
     s[0] = s[1] = s[2] = 0.0;
 }
 
@@ -232,25 +234,26 @@ void wsContact_Apply(wsModel *m, double dt)
 {
     wsContact *c = &m->contact;
     if (!c->present) return;
-    double elastic = 0.0, area = 0.0, diss = 0.0, ftot[3] = {0, 0, 0};
+    double elastic = 0.0, area = 0.0, dSpring = 0.0, ftot[3] = {0, 0, 0};
     double Z = c->groundZ;
     for (int q = 0; q < c->n; ++q) {
         int i = c->node[q];
         double v[3] = {m->vx[i], m->vy[i], m->vz[i]};
         double f[3], fnTot = 0.0, k = c->k[q];
-        double *damped = c->fd + 3 * q;
+        double *damped = c->fd + 3 * q, *tang = c->ft + 3 * q;
         damped[0] = damped[1] = damped[2] = 0.0;
+        tang[0] = tang[1] = tang[2] = 0.0;
         /* ground plane z = Z */
         double pen = Z - m->z[i];
         if (pen > 0.0) {
             const double n[3] = {0, 0, 1};
-            fnTot += faceForce(k, c->cn[q], c->mu, n, pen, v, c->sg + 3 * q, dt, f, &elastic, &diss, damped);
+            fnTot += faceForce(k, c->cn[q], c->mu, n, pen, v, c->sg + 3 * q, dt, f, &elastic, &dSpring, damped, tang);
             for (int j = 0; j < 3; ++j) ftot[j] += f[j];
             m->fix[i] += f[0];
             m->fiy[i] += f[1];
             m->fiz[i] += f[2];
         } else {
-            releaseSpring(k, c->sg + 3 * q, &diss);
+            releaseSpring(k, c->sg + 3 * q, &dSpring);
         }
         /* step x >= x0, Z <= z <= Z + h: pushed out through the nearer face */
         int inStep = 0;
@@ -261,19 +264,19 @@ void wsContact_Apply(wsModel *m, double dt)
                 double nTop[3] = {0, 0, 1}, nFront[3] = {-1, 0, 0};
                 const double *n = top <= front ? nTop : nFront;
                 double p2 = top <= front ? top : front;
-                fnTot += faceForce(k, c->cn[q], c->obsMu, n, p2, v, c->so + 3 * q, dt, f, &elastic, &diss, damped);
+                fnTot += faceForce(k, c->cn[q], c->obsMu, n, p2, v, c->so + 3 * q, dt, f, &elastic, &dSpring, damped, tang);
                 for (int j = 0; j < 3; ++j) ftot[j] += f[j];
                 m->fix[i] += f[0];
                 m->fiy[i] += f[1];
                 m->fiz[i] += f[2];
             }
         }
-        if (!inStep) releaseSpring(k, c->so + 3 * q, &diss);
+        if (!inStep) releaseSpring(k, c->so + 3 * q, &dSpring);
         c->fn[q] = fnTot;
         if (fnTot > 0.0) area += c->area[q];
     }
     c->elasticEnergy = elastic;
-    c->frictionDissipated += diss;
+    c->springChange = dSpring;
     c->areaInContact = area;
     for (int j = 0; j < 3; ++j) c->force[j] = ftot[j];
 }

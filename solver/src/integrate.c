@@ -500,13 +500,17 @@ static void energies(wsModel *m, wsWork *w, double dtv, int first)
         h->fy = hubF[1] + h->mass * a[1];
         h->torque = hubT + h->inertia * alpha;
     }
-    /* viscous contact force: dissipation with the mid-step velocity */
+    /* viscous contact force and friction: work with the mid-step velocity
+     * (friction: minus the change of the stick springs' energy) */
+    double fric = -m->contact.springChange;
     for (int q = 0; q < m->contact.n; ++q) {
         int i = m->contact.node[q];
-        const double *fd = m->contact.fd + 3 * q;
+        const double *fd = m->contact.fd + 3 * q, *ft = m->contact.ft + 3 * q;
         double vm[3] = {0.5 * (w->vox[i] + m->vx[i]), 0.5 * (w->voy[i] + m->vy[i]), 0.5 * (w->voz[i] + m->vz[i])};
         damp -= dw * wsDot3(fd, vm);
+        fric -= dw * wsDot3(ft, vm);
     }
+    m->contact.frictionDissipated += fric;
     m->ke = ke;
     /* the first step's increments (t = 0 to dt/2) are booked after row t = 0 */
     if (first) {

@@ -52,6 +52,8 @@ typedef struct wsContact {
     double *fn;       /* normal force of the last step (N) */
     double *cn;       /* normal damping coefficient (N s/m) */
     double *fd;       /* viscous part of the normal force of the last step (3 per node) */
+    double *ft;       /* tangential (friction) force of the last step (3 per node) */
+    double springChange; /* change of the stick springs' energy in the last step */
     double dampingRatio, dampingDissipated;
     int groundPresent;
     double groundZ, mu, penalty;
