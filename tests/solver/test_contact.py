@@ -104,8 +104,13 @@ def test_sliding_block_decelerates_at_mu_g(case, mu):
     assert dissipated == pytest.approx(mu * mass * G * x[-1], rel=0.02)
 
 
-@pytest.mark.parametrize("penalty", [1e10, 1e11, None], ids=["stiff-penalty", "very-stiff-penalty", "default-penalty"])
-def test_hertz_line_contact_half_width(case, penalty):
+# The very stiff penalty makes the solver scale up the mass at the tread (its springs enter the
+# stable step: added mass 57 times the ring's), which slows the settling to a ~0.5 s period:
+# after 1.5 s the ground force is within 1.3 % of the load (0.02 % after 3 s, which costs
+# 74 s), so its rest check is 2 % instead of 1 %.
+@pytest.mark.parametrize("penalty, settle, rest", [(1e10, 0.6, 0.01), (1e11, 1.5, 0.02), (None, 0.6, 0.01)],
+                         ids=["stiff-penalty", "very-stiff-penalty", "default-penalty"])
+def test_hertz_line_contact_half_width(case, penalty, settle, rest):
     """With a stiff penalty (penetration ~3e-3 of the 2 mm approach; 1e11: ten times stiffer,
     which the stable step and mass scaling must absorb) the algorithm itself is checked; with
     the default penalty, the policy the campaign relies on for its contact-area objective."""
@@ -120,8 +125,8 @@ def test_hertz_line_contact_half_width(case, penalty):
         + "*SOLID SECTION, ELSET=WHEEL, MATERIAL=M\n"
         + f"*HUB, NSET=HUB, MASS=0.05, LOAD={load:.17g}, OMEGA=0.0, VX=0.0, VY=0.0, RAMP=0.01\n"
         + "*GROUND, Z=0.0, MU=0.0" + (f", PENALTY={penalty:.17g}" if penalty else "") + "\n*CONTACT, NSET=TREAD\n"
-        + "*CONTROL, SETTLE_TIME=0.6, DRIVE_TIME=0.0, DAMPING=100.0, DT=1e-4\n"
-        + "*OUTPUT, HISTORY_DT=0.006\n"
+        + f"*CONTROL, SETTLE_TIME={settle:.17g}, DRIVE_TIME=0.0, DAMPING=100.0, DT=1e-4\n"
+        + f"*OUTPUT, HISTORY_DT={settle / 100:.17g}\n"
     )
     # Only the hexahedra: drop the band shells from this mesh.
     mesh = wheel.mesh
@@ -130,6 +135,8 @@ def test_hertz_line_contact_half_width(case, penalty):
     run = case(solid, body, timeout=300)
     history = run.history()
     assert history["hub_fz"].iloc[-1] == pytest.approx(load, rel=0.01), "not settled"
+    extra = pd.read_csv(run.outdir / "history_extra.csv")
+    assert extra["contact_fz"].iloc[-1] == pytest.approx(load, rel=rest), "ground force is not the hub load: not at rest"
     area = history["contact_area"].iloc[-1]
     half_width = area / (2 * width)
     assert abs(half_width / b_target - 1) < 0.10, (
