@@ -18,7 +18,7 @@ struct wsWork {
     double *fex, *fey, *fez, *mex, *mey, *mez; /* external loads and gravity */
     double hubVo[3], hubWo;                    /* hub velocity and spin at n-1/2 */
     double *acc;                               /* 3 x nn accelerations */
-    double *cgX, *cgR, *cgZ, *cgP, *cgQ, *mdv;  /* 3 per selectively scaled node */
+    double *cgX, *cgR, *cgZ, *cgP, *cgQ, *mdv, *cgPrev;  /* 3 per selectively scaled node */
 };
 
 wsWork *wsCreateWork(const wsModel *m)
@@ -38,7 +38,7 @@ wsWork *wsCreateWork(const wsModel *m)
                     &w->fex, &w->fey, &w->fez, &w->mex, &w->mey, &w->mez};
     for (size_t k = 0; k < sizeof a / sizeof a[0]; ++k) *a[k] = wsAlloc((size_t)m->nn, sizeof(double));
     w->acc = wsAlloc(3 * (size_t)m->nn, sizeof(double));
-    double **b[] = {&w->cgX, &w->cgR, &w->cgZ, &w->cgP, &w->cgQ, &w->mdv};
+    double **b[] = {&w->cgX, &w->cgR, &w->cgZ, &w->cgP, &w->cgQ, &w->mdv, &w->cgPrev};
     for (size_t k = 0; k < sizeof b / sizeof b[0]; ++k) *b[k] = wsAlloc(3 * (size_t)m->nsmsNodes, sizeof(double));
     return w;
 }
@@ -48,7 +48,7 @@ void wsDestroyWork(wsWork *w)
     if (!w) return;
     double *a[] = {w->hexX, w->hexF, w->shX, w->shR, w->shF, w->shM, w->bmX, w->bmR, w->bmF, w->bmM,
                    w->vox, w->voy, w->voz, w->wox, w->woy, w->woz, w->fex, w->fey, w->fez, w->mex, w->mey, w->mez,
-                   w->acc, w->cgX, w->cgR, w->cgZ, w->cgP, w->cgQ, w->mdv};
+                   w->acc, w->cgX, w->cgR, w->cgZ, w->cgP, w->cgQ, w->mdv, w->cgPrev};
     for (size_t k = 0; k < sizeof a / sizeof a[0]; ++k) wsFree(a[k]);
     wsFree(w);
 }
@@ -253,7 +253,12 @@ static void accelerations(wsModel *m, wsWork *w)
         for (int i = 0; i < nn; ++i) a[k * nn + i] = freeNode(m, i) ? f[k][i] / m->mass[i] : 0.0;
     if (m->nsms == 0) return;
     double *x = w->cgX, *r = w->cgR, *z = w->cgZ, *p = w->cgP, *q = w->cgQ;
-    /* x holds the previous solution (warm start) */
+    /* start from the linear extrapolation of the last two solutions */
+    for (int l = 0; l < 3 * ns; ++l) {
+        double prev = w->cgPrev[l];
+        w->cgPrev[l] = x[l];
+        x[l] = 2.0 * x[l] - prev;
+    }
     massApply(m, x, q);
     double fn = 0.0, rz = 0.0, rn = 0.0;
     for (int j = 0; j < ns; ++j) {
