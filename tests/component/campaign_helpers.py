@@ -17,7 +17,7 @@ import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parents[2]
-PROFILE = ROOT / "workflow" / "profiles" / "default"
+PROFILE = ROOT / "profiles" / "default"
 BIN = Path(sys.executable).parent
 
 SNAKEFILE = """\

@@ -1,4 +1,4 @@
-"""Rerun triggers are deliberate (workflow/profiles/default/config.yaml, component.smk).
+"""Rerun triggers are deliberate (profiles/default/config.yaml, component.smk).
 
 On a finished campaign (run with the stand-in solver of fake_wheelsim.py):
 

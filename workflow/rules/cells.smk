@@ -53,4 +53,4 @@ rule plot_cells:
     log:
         "results/{campaign}/logs/plot_cells/plot_cells.log",
     shell:
-        "python -m lunarwheel.cells.cli plot --table {input.table} --output {output.figure} > {log} 2>&1"
+        "{PYTHON} -m lunarwheel.cells.cli plot --table {input.table} --output {output.figure} > {log} 2>&1"

@@ -10,7 +10,9 @@ except ConfigError as error:
     # One line naming the key, before any rule is defined or any job starts.
     sys.exit(f"lunarwheel: invalid config: {error}")
 
-CAMPAIGN = config["campaign"]
+# The interpreter running Snakemake (the project's virtualenv) runs every `python -m` step,
+# so a campaign works from `.venv/bin/snakemake` without activating the virtualenv.
+PYTHON = sys.executable
 
 
 def final_outputs(config):

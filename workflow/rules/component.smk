@@ -12,7 +12,7 @@
 # of the campaign (600 generations for the graded wheel), builds in seconds and never
 # recurses through finished generations.
 #
-# Reruns (workflow/profiles/default/config.yaml: rerun-triggers mtime, params, input;
+# Reruns (profiles/default/config.yaml: rerun-triggers mtime, params, input;
 # rerun-incomplete; nolock). What triggers a rerun: a missing output, a job killed while
 # running (incomplete), an input newer than its outputs, a changed params value or set of
 # inputs. What does not: editing the code of a rule or of the package, rebuilding the solver
@@ -182,7 +182,7 @@ rule write_mesh:
     log:
         "results/{campaign}/logs/write_mesh/mesh.log",
     shell:
-        "python -m lunarwheel.mesh --campaign {input.campaign} {params.targets} "
+        "{PYTHON} -m lunarwheel.mesh --campaign {input.campaign} {params.targets} "
         "--mesh {output.mesh} --info {output.info} > {log} 2>&1"
 
 
@@ -197,7 +197,7 @@ rule ask_population:
     log:
         "results/{campaign}/logs/ask_population/gen_{gen}.log",
     shell:
-        "python -m lunarwheel.driver ask --campaign {input.campaign} --generation {wildcards.gen} "
+        "{PYTHON} -m lunarwheel.driver ask --campaign {input.campaign} --generation {wildcards.gen} "
         "{params.previous} --population {output.population} --asked {output.asked} > {log} 2>&1"
 
 
@@ -213,7 +213,7 @@ rule evaluate_design:
     log:
         "results/{campaign}/logs/evaluate_design/gen_{gen}/{index}_{scenario}.log",
     shell:
-        "python -m lunarwheel.evaluate --campaign {input.campaign} --population {input.population} "
+        "{PYTHON} -m lunarwheel.evaluate --campaign {input.campaign} --population {input.population} "
         "--index {wildcards.index} --scenario {wildcards.scenario} {params.solver} {params.options} "
         "--output {output.record} > {log} 2>&1"
 
@@ -228,7 +228,7 @@ rule collect_objectives:
     log:
         "results/{campaign}/logs/collect_objectives/gen_{gen}.log",
     shell:
-        "python -m lunarwheel.objectives --campaign {input.campaign} --population {input.population} "
+        "{PYTHON} -m lunarwheel.objectives --campaign {input.campaign} --population {input.population} "
         "--output {output.objectives} {input.records} > {log} 2>&1"
 
 
@@ -245,7 +245,7 @@ checkpoint tell_generation:
     log:
         "results/{campaign}/logs/tell_generation/gen_{gen}.log",
     shell:
-        "python -m lunarwheel.generation --campaign {input.campaign} --generation {wildcards.gen} "
+        "{PYTHON} -m lunarwheel.generation --campaign {input.campaign} --generation {wildcards.gen} "
         "{params.options} > {log} 2>&1 && tail -n 1 {log} >&2"
 
 
@@ -261,7 +261,7 @@ rule write_archive:
     log:
         "results/{campaign}/logs/write_archive/archive.log",
     shell:
-        "python -m lunarwheel.archive --campaign {input.campaign} --archive {output.archive} "
+        "{PYTHON} -m lunarwheel.archive --campaign {input.campaign} --archive {output.archive} "
         "--pareto {output.pareto} {params.options} > {log} 2>&1"
 
 
@@ -276,7 +276,7 @@ rule select_tradeoffs:
     log:
         "results/{campaign}/logs/select_tradeoffs/select.log",
     shell:
-        "python -m lunarwheel.tradeoff select --campaign {input.campaign} --archive {input.archive} "
+        "{PYTHON} -m lunarwheel.tradeoff select --campaign {input.campaign} --archive {input.archive} "
         "{params.options} --output {output.selected} > {log} 2>&1"
 
 
@@ -294,7 +294,7 @@ rule rerun_tradeoff:
     log:
         "results/{campaign}/logs/rerun_tradeoff/{tradeoff}_{scenario}.log",
     shell:
-        "python -m lunarwheel.tradeoff rerun --campaign {input.campaign} --selected {input.selected} "
+        "{PYTHON} -m lunarwheel.tradeoff rerun --campaign {input.campaign} --selected {input.selected} "
         "--tradeoff {wildcards.tradeoff} --scenario {wildcards.scenario} --solver {input.solver} "
         "{params.options} --output {output.record} > {log} 2>&1"
 
@@ -309,7 +309,7 @@ rule write_tradeoffs:
     log:
         "results/{campaign}/logs/write_tradeoffs/tradeoffs.log",
     shell:
-        "python -m lunarwheel.tradeoff write --campaign {input.campaign} --selected {input.selected} "
+        "{PYTHON} -m lunarwheel.tradeoff write --campaign {input.campaign} --selected {input.selected} "
         "--output {output.tradeoffs} {input.records} > {log} 2>&1"
 
 
@@ -336,7 +336,7 @@ rule plot_component:
     log:
         "results/{campaign}/logs/plot_component/plots.log",
     shell:
-        "python -m lunarwheel.component_plots --campaign {input.campaign} --archive {input.archive} "
+        "{PYTHON} -m lunarwheel.component_plots --campaign {input.campaign} --archive {input.archive} "
         "--pareto {input.pareto} --tradeoffs {input.tradeoffs} "
         "--progress results/{wildcards.campaign}/component/progress.csv "
         "--planes {output.planes} --tradeoff-figure {output.tradeoffs} "
