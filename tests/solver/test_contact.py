@@ -16,25 +16,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from wsharness import Mesh, box_mesh, isotropic, node_table
+from wsharness import Mesh, box_mesh, isotropic, node_table, tributary_areas
 from wheel_model import wheel_mesh
 
 G = 9.81
-
-
-def _tributary_areas(mesh, face_set, axis=2):
-    """Quarter of each face area of the box face given by the node set (axis-normal face)."""
-    nodes = set(mesh.point_sets[face_set])
-    areas = {}
-    for hexa in mesh.cells[0][1]:
-        face = [n for n in hexa if n in nodes]
-        if len(face) == 4:
-            pts = mesh.points[face]
-            span = pts.max(axis=0) - pts.min(axis=0)
-            area = np.prod([span[a] for a in range(3) if a != axis])
-            for n in face:
-                areas[n] = areas.get(n, 0.0) + area / 4
-    return areas
 
 
 @pytest.mark.parametrize("hub_load", [0.0, 20.0], ids=["gravity", "gravity+hub"])
@@ -58,7 +43,7 @@ def test_contact_force_equals_weight(case, hub_load):
     summary = run.summary()
     penalty = summary["penalty"]
     nodes = node_table(run)
-    areas = _tributary_areas(mesh, "ZMIN")
+    areas = tributary_areas(mesh, "ZMIN")
     assert sum(areas.values()) == pytest.approx(0.01)
     force = 0.0
     for node, area in areas.items():

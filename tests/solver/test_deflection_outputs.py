@@ -15,7 +15,7 @@ and the closed form within 15 %.
 import numpy as np
 import pytest
 
-from wsharness import Mesh, box_mesh, isotropic, node_table
+from wsharness import Mesh, box_mesh, isotropic, node_table, tributary_areas
 from wheel_model import scenario_deck, wheel_mesh
 
 E, RHO, MU, W = 1.0e6, 1000.0, 0.3, 100.0
@@ -42,12 +42,8 @@ def test_pad_lateral_deflection(case):
     bottom = nodes.loc[mesh.labels("ZMIN")]
     top = nodes.loc[mesh.labels("ZMAX")]
     z = bottom["z0"] + bottom["uz"]
-    x0, y0 = bottom["x0"].to_numpy(), bottom["y0"].to_numpy()
-    # Tributary areas of the 4 x 4 bottom face: half an element edge on the border, a full one inside.
-    hx, hy = SIZE[0] / 4 / 2, SIZE[1] / 4 / 2
-    on_x_edge = np.isclose(x0, 0) | np.isclose(x0, SIZE[0])
-    on_y_edge = np.isclose(y0, 0) | np.isclose(y0, SIZE[1])
-    area = np.where(on_x_edge, hx, 2 * hx) * np.where(on_y_edge, hy, 2 * hy)
+    areas = tributary_areas(mesh, "ZMIN")
+    area = np.array([areas[label - 1] for label in bottom.index])
     force = penalty * area * np.clip(-z.to_numpy(), 0, None)
     assert force.sum() == pytest.approx(W, rel=0.01), "contact force is not the hub load (no gravity)"
     weighted = np.sum(force * bottom["uy"].to_numpy()) / force.sum() - top["uy"].mean()

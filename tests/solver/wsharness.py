@@ -125,6 +125,22 @@ def box_mesh(n=(2, 2, 2), size=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), elset="S
     return Mesh(points, [("hexahedron", hexes)], {elset: [np.arange(len(hexes))]}, sets)
 
 
+def tributary_areas(mesh, face_set, axis=2):
+    """Contact tributary area (m^2) of each node of a flat box face normal to ``axis``: a quarter
+    of every hexahedron face whose four nodes are in ``face_set`` (0-based node -> area)."""
+    nodes = set(mesh.point_sets[face_set])
+    areas = {}
+    for hexa in mesh.cells[0][1]:
+        face = [n for n in hexa if n in nodes]
+        if len(face) == 4:
+            pts = mesh.points[face]
+            span = pts.max(axis=0) - pts.min(axis=0)
+            area = np.prod([span[a] for a in range(3) if a != axis])
+            for n in face:
+                areas[n] = areas.get(n, 0.0) + area / 4
+    return areas
+
+
 # --------------------------------------------------------------------------- decks
 
 def isotropic(name, e, nu, rho):
