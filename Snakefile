@@ -13,6 +13,10 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/solver_helpers.smk"
+include: "workflow/rules/system_helpers.smk"
+include: "workflow/rules/component_helpers.smk"
+include: "workflow/rules/cells_helpers.smk"
 include: "workflow/rules/solver.smk"
 include: "workflow/rules/system.smk"
 include: "workflow/rules/component.smk"

@@ -24,6 +24,9 @@ SNAKEFILE = """\
 configfile: "config.yaml"
 
 
+include: "{rules}/common.smk"
+include: "{rules}/solver_helpers.smk"
+include: "{rules}/component_helpers.smk"
 include: "{rules}/solver.smk"
 include: "{rules}/component.smk"
 

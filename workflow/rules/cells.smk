@@ -2,25 +2,6 @@
 # the component campaign's trade-offs, with every strut checked for yield and buckling.
 
 
-def cells_final_outputs(config):
-    """The cell stage's deliverables for a campaign."""
-    campaign = config["campaign"]
-    return [
-        f"results/{campaign}/cells/cells.parquet",
-        f"results/{campaign}/cells/figures/cell_errors.png",
-    ]
-
-
-def cells_inputs(wildcards):
-    """Trade-offs and system geometry for campaign targets; none for thesis Table 6-4."""
-    if config["cells"]["targets"] == "thesis":
-        return {}
-    return {
-        "tradeoffs": f"results/{wildcards.campaign}/component/tradeoffs.parquet",
-        "system_targets": f"results/{wildcards.campaign}/system/targets.json",
-    }
-
-
 rule optimise_cells:
     input:
         unpack(cells_inputs),
@@ -53,4 +34,4 @@ rule plot_cells:
     log:
         "results/{campaign}/logs/plot_cells/plot_cells.log",
     shell:
-        "{PYTHON} -m lunarwheel.cells.cli plot --table {input.table} --output {output.figure} > {log} 2>&1"
+        "python -m lunarwheel.cells.cli plot --table {input.table} --output {output.figure} > {log} 2>&1"

@@ -1,5 +1,6 @@
 # Shared helpers: config validation and the list of each campaign's final outputs.
 
+import os
 import sys
 
 from lunarwheel.config import ConfigError, validate_config
@@ -12,7 +13,12 @@ except ConfigError as error:
 
 # The interpreter running Snakemake (the project's virtualenv) runs every `python -m` step,
 # so a campaign works from `.venv/bin/snakemake` without activating the virtualenv.
-PYTHON = sys.executable
+envvars:
+    "PATH",
+
+
+search_path = os.environ["PATH"]
+os.environ.update(PATH=os.pathsep.join([os.path.dirname(sys.executable), search_path]))
 
 
 def final_outputs(config):

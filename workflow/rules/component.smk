@@ -26,134 +26,6 @@
 # Cluster grouping: the evaluations can be bundled per generation with
 #   snakemake --groups evaluate_design=evaluations --group-components evaluations=10
 
-from lunarwheel.component_config import (
-    component_settings,
-    fingerprint,
-    n_generations,
-    override_arguments,
-    scenario_names,
-)
-from lunarwheel.generation import generation_dir, verified_generations
-from lunarwheel.tradeoff import tradeoff_names
-
-COMPONENT = component_settings(config.get("component"))
-COMPONENT_FINGERPRINT = fingerprint(COMPONENT)
-COMPONENT_WHEELSIM = COMPONENT["evaluator"] == "wheelsim"
-
-
-wildcard_constraints:
-    gen=r"\d\d\d+",
-    index=r"\d+",
-    scenario=r"[a-z]+",
-    tradeoff=r"ML|MA|MT|TO-1|TO-2|TO-3",
-
-
-def component_dir(wildcards):
-    """The campaign's component results folder."""
-    return f"results/{wildcards.campaign}/component"
-
-
-def component_final_outputs(config):
-    """What a finished component stage delivers (requested by rule all)."""
-    base = f"results/{config['campaign']}/component"
-    return [
-        f"{base}/archive.parquet",
-        f"{base}/pareto.parquet",
-        f"{base}/tradeoffs.parquet",
-        f"{base}/figures/objective_planes.png",
-        f"{base}/figures/tradeoff_objectives.png",
-        f"{base}/figures/hypervolume.png",
-    ]
-
-
-def component_ask_inputs(wildcards):
-    """campaign.json, plus the previous state while that generation is not verified."""
-    inputs = {"campaign": f"{component_dir(wildcards)}/campaign.json"}
-    generation = int(wildcards.gen)
-    if generation > 0:
-        done = verified_generations(component_dir(wildcards), COMPONENT_FINGERPRINT, limit=generation)
-        if done < generation:
-            inputs["previous"] = f"{generation_dir(component_dir(wildcards), generation - 1)}/state.json"
-    return inputs
-
-
-def component_previous_algorithm(wildcards):
-    """Path of the previous generation's algorithm.pkl ('' for generation 0)."""
-    generation = int(wildcards.gen)
-    if generation == 0:
-        return ""
-    return f"--previous {generation_dir(component_dir(wildcards), generation - 1)}/algorithm.pkl"
-
-
-def component_evaluate_inputs(wildcards):
-    """Population and settings; for wheelsim also the mesh and the solver (ancient)."""
-    inputs = {
-        "campaign": f"{component_dir(wildcards)}/campaign.json",
-        "population": f"{component_dir(wildcards)}/gen_{wildcards.gen}/population.parquet",
-    }
-    if COMPONENT_WHEELSIM:
-        inputs["mesh"] = f"{component_dir(wildcards)}/mesh/mesh.json"
-        inputs["solver"] = ancient(COMPONENT["solver"])
-    return inputs
-
-
-def component_solver_option(wildcards):
-    """The --solver option of the evaluation CLIs (wheelsim only)."""
-    return f"--solver {COMPONENT['solver']}" if COMPONENT_WHEELSIM else ""
-
-
-def component_generation_records(wildcards):
-    """Evaluation records of one generation: every design x scenario."""
-    return expand(
-        "results/{campaign}/component/gen_{gen}/evals/{index}_{scenario}.json",
-        campaign=wildcards.campaign,
-        gen=wildcards.gen,
-        index=range(COMPONENT["algorithm"]["population"]),
-        scenario=scenario_names(COMPONENT),
-    )
-
-
-def component_last_state(wildcards):
-    """The last generation's seal, once every generation before it is verified.
-
-    Asks the checkpoint of the first unverified generation: Snakemake runs it and
-    re-evaluates this function, one generation at a time.
-    """
-    total = n_generations(COMPONENT)
-    done = verified_generations(component_dir(wildcards), COMPONENT_FINGERPRINT, limit=total)
-    if done < total:
-        checkpoints.tell_generation.get(campaign=wildcards.campaign, gen=f"{done:03d}")
-        raise ValueError(
-            f"{generation_dir(component_dir(wildcards), done)} exists but does not follow the "
-            f"generation before it: delete it and the later generations to recompute them"
-        )
-    return f"{generation_dir(component_dir(wildcards), total - 1)}/state.json"
-
-
-def component_geometry_inputs(wildcards):
-    """campaign.json, and the system stage's targets when the geometry comes from there."""
-    inputs = {"campaign": f"{component_dir(wildcards)}/campaign.json"}
-    if COMPONENT["geometry"]["source"] == "system":
-        inputs["targets"] = f"results/{wildcards.campaign}/system/targets.json"
-    return inputs
-
-
-def component_targets_option(wildcards, input):
-    """The --targets option of the mesh CLI."""
-    return f"--targets {input.targets}" if "targets" in input.keys() else ""
-
-
-def component_rerun_records(wildcards):
-    """Strain re-runs of the trade-off designs (wheelsim only)."""
-    if not COMPONENT_WHEELSIM:
-        return []
-    return expand(
-        "results/{campaign}/component/tradeoffs/{tradeoff}_{scenario}.json",
-        campaign=wildcards.campaign,
-        tradeoff=tradeoff_names(COMPONENT),
-        scenario=scenario_names(COMPONENT),
-    )
-
 
 rule write_campaign_settings:
     output:
@@ -182,7 +54,7 @@ rule write_mesh:
     log:
         "results/{campaign}/logs/write_mesh/mesh.log",
     shell:
-        "{PYTHON} -m lunarwheel.mesh --campaign {input.campaign} {params.targets} "
+        "python -m lunarwheel.mesh --campaign {input.campaign} {params.targets} "
         "--mesh {output.mesh} --info {output.info} > {log} 2>&1"
 
 
@@ -197,7 +69,7 @@ rule ask_population:
     log:
         "results/{campaign}/logs/ask_population/gen_{gen}.log",
     shell:
-        "{PYTHON} -m lunarwheel.driver ask --campaign {input.campaign} --generation {wildcards.gen} "
+        "python -m lunarwheel.driver ask --campaign {input.campaign} --generation {wildcards.gen} "
         "{params.previous} --population {output.population} --asked {output.asked} > {log} 2>&1"
 
 
@@ -213,7 +85,7 @@ rule evaluate_design:
     log:
         "results/{campaign}/logs/evaluate_design/gen_{gen}/{index}_{scenario}.log",
     shell:
-        "{PYTHON} -m lunarwheel.evaluate --campaign {input.campaign} --population {input.population} "
+        "python -m lunarwheel.evaluate --campaign {input.campaign} --population {input.population} "
         "--index {wildcards.index} --scenario {wildcards.scenario} {params.solver} {params.options} "
         "--output {output.record} > {log} 2>&1"
 
@@ -228,7 +100,7 @@ rule collect_objectives:
     log:
         "results/{campaign}/logs/collect_objectives/gen_{gen}.log",
     shell:
-        "{PYTHON} -m lunarwheel.objectives --campaign {input.campaign} --population {input.population} "
+        "python -m lunarwheel.objectives --campaign {input.campaign} --population {input.population} "
         "--output {output.objectives} {input.records} > {log} 2>&1"
 
 
@@ -245,7 +117,7 @@ checkpoint tell_generation:
     log:
         "results/{campaign}/logs/tell_generation/gen_{gen}.log",
     shell:
-        "{PYTHON} -m lunarwheel.generation --campaign {input.campaign} --generation {wildcards.gen} "
+        "python -m lunarwheel.generation --campaign {input.campaign} --generation {wildcards.gen} "
         "{params.options} > {log} 2>&1 && tail -n 1 {log} >&2"
 
 
@@ -261,7 +133,7 @@ rule write_archive:
     log:
         "results/{campaign}/logs/write_archive/archive.log",
     shell:
-        "{PYTHON} -m lunarwheel.archive --campaign {input.campaign} --archive {output.archive} "
+        "python -m lunarwheel.archive --campaign {input.campaign} --archive {output.archive} "
         "--pareto {output.pareto} {params.options} > {log} 2>&1"
 
 
@@ -276,7 +148,7 @@ rule select_tradeoffs:
     log:
         "results/{campaign}/logs/select_tradeoffs/select.log",
     shell:
-        "{PYTHON} -m lunarwheel.tradeoff select --campaign {input.campaign} --archive {input.archive} "
+        "python -m lunarwheel.tradeoff select --campaign {input.campaign} --archive {input.archive} "
         "{params.options} --output {output.selected} > {log} 2>&1"
 
 
@@ -294,7 +166,7 @@ rule rerun_tradeoff:
     log:
         "results/{campaign}/logs/rerun_tradeoff/{tradeoff}_{scenario}.log",
     shell:
-        "{PYTHON} -m lunarwheel.tradeoff rerun --campaign {input.campaign} --selected {input.selected} "
+        "python -m lunarwheel.tradeoff rerun --campaign {input.campaign} --selected {input.selected} "
         "--tradeoff {wildcards.tradeoff} --scenario {wildcards.scenario} --solver {input.solver} "
         "{params.options} --output {output.record} > {log} 2>&1"
 
@@ -309,7 +181,7 @@ rule write_tradeoffs:
     log:
         "results/{campaign}/logs/write_tradeoffs/tradeoffs.log",
     shell:
-        "{PYTHON} -m lunarwheel.tradeoff write --campaign {input.campaign} --selected {input.selected} "
+        "python -m lunarwheel.tradeoff write --campaign {input.campaign} --selected {input.selected} "
         "--output {output.tradeoffs} {input.records} > {log} 2>&1"
 
 
@@ -336,7 +208,7 @@ rule plot_component:
     log:
         "results/{campaign}/logs/plot_component/plots.log",
     shell:
-        "{PYTHON} -m lunarwheel.component_plots --campaign {input.campaign} --archive {input.archive} "
+        "python -m lunarwheel.component_plots --campaign {input.campaign} --archive {input.archive} "
         "--pareto {input.pareto} --tradeoffs {input.tradeoffs} "
         "--progress results/{wildcards.campaign}/component/progress.csv "
         "--planes {output.planes} --tradeoff-figure {output.tradeoffs} "

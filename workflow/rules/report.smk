@@ -14,4 +14,4 @@ rule write_report:
     log:
         "results/{campaign}/logs/write_report/report.log",
     shell:
-        "{PYTHON} -m lunarwheel.report results/{wildcards.campaign} {output} > {log} 2>&1"
+        "python -m lunarwheel.report results/{wildcards.campaign} {output} > {log} 2>&1"

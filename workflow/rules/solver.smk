@@ -4,15 +4,6 @@
 # input of the evaluations: rebuilding it never reruns a finished evaluation; evaluations
 # are keyed on `wheelsim --version` instead, whose hash covers the sources and the flags.
 
-import glob
-
-
-def solver_sources(wildcards):
-    """Everything the solver binary is built from."""
-    return sorted(
-        glob.glob("solver/src/*.[ch]") + glob.glob("solver/include/*.h") + glob.glob("solver/Makefile")
-    )
-
 
 rule build_solver:
     input:

@@ -1,21 +1,6 @@
 # System level (thesis chapter 4, Appendix A): closed-form models, the 14 optima, NSGA-II
 # fronts, the parametric sweeps and their figures. Every rule calls lunarwheel.system.cli.
 
-from lunarwheel.system.plots import FIGURE_FILES
-
-SYSTEM_FIGURES = [
-    f"results/{{campaign}}/system/figures/{name}" for name in FIGURE_FILES.values()
-]
-
-
-def system_final_outputs(config):
-    """Every file the system stage delivers for config["campaign"]."""
-    campaign = config["campaign"]
-    files = ["optima.parquet", "targets.json", "fronts.parquet", "sweeps.parquet"]
-    return [f"results/{campaign}/system/{name}" for name in files] + [
-        path.format(campaign=campaign) for path in SYSTEM_FIGURES
-    ]
-
 
 rule optimise_system:
     output:

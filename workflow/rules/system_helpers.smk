@@ -1,0 +1,16 @@
+# Helpers of the system rules (workflow/rules/system.smk): input functions and settings.
+
+from lunarwheel.system.plots import FIGURE_FILES
+
+SYSTEM_FIGURES = [
+    f"results/{{campaign}}/system/figures/{name}" for name in FIGURE_FILES.values()
+]
+
+
+def system_final_outputs(config):
+    """Every file the system stage delivers for config["campaign"]."""
+    campaign = config["campaign"]
+    files = ["optima.parquet", "targets.json", "fronts.parquet", "sweeps.parquet"]
+    return [f"results/{campaign}/system/{name}" for name in files] + [
+        path.format(campaign=campaign) for path in SYSTEM_FIGURES
+    ]
