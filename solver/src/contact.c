@@ -185,7 +185,9 @@ static double faceForce(double k, double cn, double mu, const double n[3], doubl
     for (int j = 0; j < 3; ++j) st[j] = s[j] - sn * n[j] + dt * (v[j] - vn * n[j]);
     double ft[3] = {-k * st[0], -k * st[1], -k * st[2]};
     double ftn = wsNorm3(ft), lim = mu * fn;
-    double eOld = 0.5 * k * (wsDot3(s, s) - sn * sn);
+    /* the whole old spring: the part normal to a new face (a node passing
+     * round the step corner) is lost to dissipation, not to nowhere */
+    double eOld = 0.5 * k * wsDot3(s, s);
     if (ftn > lim) {
         /* slip: return to the Coulomb cone */
         double r = ftn > 0.0 ? lim / ftn : 0.0;
