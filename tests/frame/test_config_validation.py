@@ -82,3 +82,16 @@ def test_load_config_names_the_file(tmp_path):
     bad.write_text("[1, 2]\n")
     with pytest.raises(ConfigError, match=r"campaign\.yaml: a campaign config must be a mapping"):
         load_config(bad)
+
+
+def test_validate_section_fills_one_stage_and_names_its_keys(schemas):
+    from lunarwheel.config import validate_section
+
+    given = {"mission": {"distance": 5.0}}
+    filled = validate_section(given, "system", schemas)
+    assert filled == {"D_w_max": 0.61, "reading": "reconstructed", "mission": {"distance": 5.0}}
+    assert given == {"mission": {"distance": 5.0}}  # the caller's dict is left alone
+    with pytest.raises(ConfigError, match=r"^config key 'system\.mission\.distance': -1 is less"):
+        validate_section({"mission": {"distance": -1}}, "system", schemas)
+    with pytest.raises(ConfigError, match=r"^config key 'system\.D_w_mx': unknown key"):
+        validate_section({"D_w_mx": 1.0}, "system", schemas)

@@ -15,8 +15,7 @@ import json
 import math
 from pathlib import Path
 
-import jsonschema
-import yaml
+from lunarwheel.config import ConfigError, validate_section
 
 __all__ = [
     "SCHEMA_PATH",
@@ -47,24 +46,8 @@ NON_DEFINING_KEYS = (
 )
 
 
-class ComponentConfigError(ValueError):
+class ComponentConfigError(ConfigError):
     """An invalid ``component`` section; the message names the key."""
-
-
-def _validator():
-    with open(SCHEMA_PATH, encoding="utf-8") as stream:
-        schema = yaml.safe_load(stream)
-    base = jsonschema.Draft202012Validator
-    validate_properties = base.VALIDATORS["properties"]
-
-    def set_defaults(validator, properties, instance, subschema):
-        if isinstance(instance, dict):
-            for name, prop in properties.items():
-                if "default" in prop and name not in instance:
-                    instance[name] = copy.deepcopy(prop["default"])
-        yield from validate_properties(validator, properties, instance, subschema)
-
-    return jsonschema.validators.extend(base, {"properties": set_defaults})(schema)
 
 
 def component_settings(section: dict | None) -> dict:
@@ -75,14 +58,10 @@ def component_settings(section: dict | None) -> dict:
     ComponentConfigError
         Naming the key path, e.g. ``component.mesh.radial: 0 is less than the minimum of 1``.
     """
-    settings = copy.deepcopy(section) if section else {}
-    validator = _validator()
-    for _ in range(2):  # the first pass fills defaults, the second checks them
-        errors = list(validator.iter_errors(settings))
-        if errors:
-            error = jsonschema.exceptions.best_match(errors)
-            where = ".".join(["component", *map(str, error.absolute_path)])
-            raise ComponentConfigError(f"config key '{where}': {error.message}")
+    try:
+        settings = validate_section(section, "component")
+    except ConfigError as error:
+        raise ComponentConfigError(str(error)) from None
     geometry = settings["geometry"]
     if geometry["D_h"] >= geometry["D_w"]:
         raise ComponentConfigError(

@@ -21,7 +21,7 @@ import referencing
 import referencing.jsonschema
 import yaml
 
-__all__ = ["ConfigError", "SCHEMA_DIR", "load_config", "validate_config"]
+__all__ = ["ConfigError", "SCHEMA_DIR", "load_config", "validate_config", "validate_section"]
 
 SCHEMA_DIR = Path(__file__).resolve().parent.parent / "schemas"
 TOP_SCHEMA = "config.schema.yaml"
@@ -113,6 +113,30 @@ def validate_config(config: dict, schema_dir: Path | None = None) -> dict:
             best = jsonschema.exceptions.best_match(errors)
             raise ConfigError(_key_path(best))
     return config
+
+
+def validate_section(section: dict | None, stage: str, schema_dir: Path | None = None) -> dict:
+    """Validate one stage's section against ``<stage>.schema.yaml``; return a filled copy.
+
+    For a stage called without Snakemake (its CLI, its tests): the same defaults and the
+    same one-line errors as :func:`validate_config`, with key paths starting at ``stage``.
+
+    Raises
+    ------
+    ConfigError
+        Naming the key path, e.g. ``config key 'component.mesh.radial': 0 is less than ...``.
+    """
+    schema_dir = Path(schema_dir) if schema_dir is not None else SCHEMA_DIR
+    schema = _without_dialect(_load_yaml(schema_dir / f"{stage}.schema.yaml"))
+    validator = _with_defaults(jsonschema.Draft202012Validator)(schema)
+    section = copy.deepcopy(section) if section else {}
+    for _ in range(2):  # the first pass fills defaults, the second checks them
+        errors = list(validator.iter_errors(section))
+        if errors:
+            best = jsonschema.exceptions.best_match(errors)
+            best.path.appendleft(stage)
+            raise ConfigError(_key_path(best))
+    return section
 
 
 def load_config(path: str | Path) -> dict:

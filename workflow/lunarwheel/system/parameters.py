@@ -9,37 +9,15 @@ models take (degrees to radians, soil weight density, wheel load).
 
 from __future__ import annotations
 
-import copy
 from pathlib import Path
 
-import jsonschema
 import numpy as np
-import yaml
+
+from lunarwheel.config import validate_section
 
 __all__ = ["SCHEMA_PATH", "system_section", "model_parameters"]
 
 SCHEMA_PATH = Path(__file__).resolve().parents[2] / "schemas" / "system.schema.yaml"
-
-
-def _schema():
-    with open(SCHEMA_PATH, encoding="utf-8") as stream:
-        schema = yaml.safe_load(stream)
-    schema.pop("$schema", None)
-    return schema
-
-
-def _filling_validator():
-    base = jsonschema.Draft202012Validator
-    validate_properties = base.VALIDATORS["properties"]
-
-    def set_defaults(validator, properties, instance, schema):
-        if isinstance(instance, dict):
-            for name, subschema in properties.items():
-                if "default" in subschema and name not in instance:
-                    instance[name] = copy.deepcopy(subschema["default"])
-        yield from validate_properties(validator, properties, instance, schema)
-
-    return jsonschema.validators.extend(base, {"properties": set_defaults})
 
 
 def system_section(section=None):
@@ -55,14 +33,7 @@ def system_section(section=None):
     ValueError
         One line naming the key, e.g. ``config key 'system.rover.mass': -1 is less than ...``.
     """
-    section = copy.deepcopy(section or {})
-    validator = _filling_validator()(_schema())
-    for _ in range(2):
-        errors = list(validator.iter_errors(section))
-        if errors:
-            best = jsonschema.exceptions.best_match(errors)
-            path = ".".join(["system", *map(str, best.absolute_path)])
-            raise ValueError(f"config key '{path}': {best.message}")
+    section = validate_section(section, "system")
     prospecting = section["prospecting"]
     if len(prospecting["slopes_deg"]) != len(prospecting["slope_fractions"]):
         raise ValueError(
