@@ -72,6 +72,29 @@ static double ramp(double t, double start, double length)
     return r > 1.0 ? 1.0 : r;
 }
 
+/* Scatter element nodal forces (and moments, for elements with rotational DOFs) into the
+ * global internal force arrays, element by element in a fixed order (deterministic sums). */
+static void scatterForces(wsModel *m, const int *elemNodes, const double *f, const double *mo,
+                          int nElem, int nodesPerElem)
+{
+    for (int e = 0; e < nElem; ++e) {
+        const int *n = elemNodes + nodesPerElem * e;
+        const double *fe = f + 3 * nodesPerElem * e;
+        for (int a = 0; a < nodesPerElem; ++a) {
+            m->fix[n[a]] += fe[3 * a];
+            m->fiy[n[a]] += fe[3 * a + 1];
+            m->fiz[n[a]] += fe[3 * a + 2];
+        }
+        if (!mo) continue;
+        const double *me = mo + 3 * nodesPerElem * e;
+        for (int a = 0; a < nodesPerElem; ++a) {
+            m->mix[n[a]] += me[3 * a];
+            m->miy[n[a]] += me[3 * a + 1];
+            m->miz[n[a]] += me[3 * a + 2];
+        }
+    }
+}
+
 static void nodeRotation(const wsModel *m, int i, double r[9])
 {
     double q[4] = {m->qw[i], m->qx[i], m->qy[i], m->qz[i]};
@@ -141,39 +164,9 @@ wsStatus wsModel_InternalForces(wsModel *m, wsWork *w)
     m->ie = ie;
     double t2 = wsWallClock();
     /* scatter */
-    for (int h = 0; h < m->nhex; ++h) {
-        const int *n = m->hexNode + 8 * h;
-        const double *f = w->hexF + 24 * h;
-        for (int a = 0; a < 8; ++a) {
-            m->fix[n[a]] += f[3 * a];
-            m->fiy[n[a]] += f[3 * a + 1];
-            m->fiz[n[a]] += f[3 * a + 2];
-        }
-    }
-    for (int s = 0; s < m->nshell; ++s) {
-        const int *n = m->shNode + 4 * s;
-        const double *f = w->shF + 12 * s, *mo = w->shM + 12 * s;
-        for (int a = 0; a < 4; ++a) {
-            m->fix[n[a]] += f[3 * a];
-            m->fiy[n[a]] += f[3 * a + 1];
-            m->fiz[n[a]] += f[3 * a + 2];
-            m->mix[n[a]] += mo[3 * a];
-            m->miy[n[a]] += mo[3 * a + 1];
-            m->miz[n[a]] += mo[3 * a + 2];
-        }
-    }
-    for (int b = 0; b < m->nbeam; ++b) {
-        const int *n = m->bmNode + 2 * b;
-        const double *f = w->bmF + 6 * b, *mo = w->bmM + 6 * b;
-        for (int a = 0; a < 2; ++a) {
-            m->fix[n[a]] += f[3 * a];
-            m->fiy[n[a]] += f[3 * a + 1];
-            m->fiz[n[a]] += f[3 * a + 2];
-            m->mix[n[a]] += mo[3 * a];
-            m->miy[n[a]] += mo[3 * a + 1];
-            m->miz[n[a]] += mo[3 * a + 2];
-        }
-    }
+    scatterForces(m, m->hexNode, w->hexF, NULL, m->nhex, 8);
+    scatterForces(m, m->shNode, w->shF, w->shM, m->nshell, 4);
+    scatterForces(m, m->bmNode, w->bmF, w->bmM, m->nbeam, 2);
     double t3 = wsWallClock();
     m->prof.gather += t1 - t0;
     m->prof.kernel += t2 - t1;
