@@ -143,6 +143,7 @@ def add_override_options(parser) -> None:
     for name in ("TO-1", "TO-2", "TO-3"):
         parser.add_argument(f"--weights-{name.lower()}", type=float, nargs=3, help=f"{name} weights (-)")
     parser.add_argument("--strain-interval", type=float, help="strain frame interval of trade-off re-runs (s)")
+    parser.add_argument("--frames", type=int, help="ParaView frames per trade-off re-run")
 
 
 def load_campaign(path, args=None) -> dict:
@@ -162,6 +163,8 @@ def load_campaign(path, args=None) -> dict:
                 settings["tradeoffs"][name] = list(value)
         if getattr(args, "strain_interval", None) is not None:
             settings["tradeoffs"]["strain_interval"] = args.strain_interval
+        if getattr(args, "frames", None) is not None:
+            settings["tradeoffs"]["frames"] = args.frames
     return component_settings(settings)
 
 
@@ -179,4 +182,5 @@ def override_arguments(settings: dict, *keys: str) -> str:
             for name in ("TO-1", "TO-2", "TO-3"):
                 parts.append(f"--weights-{name.lower()} " + " ".join(repr(float(v)) for v in settings["tradeoffs"][name]))
             parts.append(f"--strain-interval {settings['tradeoffs']['strain_interval']!r}")
+            parts.append(f"--frames {settings['tradeoffs']['frames']}")
     return " ".join(parts)

@@ -78,6 +78,7 @@ def deck_text(
     mesh_include: str,
     mesh_info: dict,
     strain_interval: float | None = None,
+    frames: int = 0,
 ) -> str:
     """The deck of one evaluation (solver/DECK.md syntax).
 
@@ -95,6 +96,8 @@ def deck_text(
         ``mesh.json`` of that mesh (geometry and SHA-256).
     strain_interval : float, optional
         Write ``strains.bin`` with frames this far apart (s); None = no strains.
+    frames : int, optional
+        Number of ParaView frames (``frame_NNNN.vtu`` + ``frames.pvd``); 0 = none.
     """
     scenario = settings["scenarios"][scenario_name]
     simulation = settings["simulation"]
@@ -143,5 +146,7 @@ def deck_text(
     output = f"*OUTPUT, HISTORY_DT={_num(total / simulation['history_points'])}"
     if strain_interval is not None:
         output += f", STRAINS=YES, STRAIN_DT={_num(strain_interval)}"
+    if frames > 0:
+        output += f", FRAMES={int(frames)}"
     lines.append(output)
     return "\n".join(lines) + "\n"

@@ -11,7 +11,8 @@ From the feasible evaluations of the archive (each design once):
 
 Each trade-off design is run again on both scenarios with the element strain history on
 (``*OUTPUT, STRAINS=YES``) for the cell stage; ``tradeoffs.parquet`` gives the design in
-physical units, its objectives and the paths of the two ``strains.bin`` files. The strain
+physical units, its objectives, the paths of the two ``strains.bin`` files and of the two
+ParaView series (``frames.pvd``, columns ``frames_<scenario>``). The strain
 components are in the solver's material axes 1, 2, 3; column ``strain_axes`` says which
 design axes they are (cylindrical: 1 = z radial, 2 = x circumferential, 3 = y axial).
 
@@ -94,17 +95,20 @@ def rerun_tradeoff(settings: dict, component_dir, selected: pd.DataFrame, tradeo
     with open(component_dir / "mesh" / "mesh.json", encoding="utf-8") as stream:
         mesh_info = json.load(stream)
     deck = deck_text(settings, physical, scenario, "../../mesh/mesh.inp", mesh_info,
-                     strain_interval=settings["tradeoffs"]["strain_interval"])
+                     strain_interval=settings["tradeoffs"]["strain_interval"],
+                     frames=settings["tradeoffs"]["frames"])
     timeout = settings["simulation"]["timeout"]
     result = run_cached(
         component_dir, deck, solver_version(solver), lambda wd: _run_wheelsim(solver, wd, timeout),
         f"tradeoff={tradeoff} scenario={scenario}",
     )
     strains = component_dir / "evals" / result["key"] / "strains.bin"
+    frames = component_dir / "evals" / result["key"] / "frames.pvd"
     return {
         "tradeoff": tradeoff, "scenario": scenario, "design_id": row["design_id"],
         **{k: v for k, v in result.items() if k != "cached"},
         "strains": str(strains) if result["status"] == "ok" and strains.exists() else None,
+        "frames": str(frames) if result["status"] == "ok" and frames.exists() else None,
     }
 
 
@@ -117,6 +121,8 @@ def tradeoff_table(selected: pd.DataFrame, records: list[dict], settings: dict) 
     for scenario in ("maneuver", "obstacle"):
         paths = {r["tradeoff"]: r.get("strains") for r in records if r["scenario"] == scenario}
         table[f"strains_{scenario}"] = [paths.get(t) for t in table["tradeoff"]]
+        frames = {r["tradeoff"]: r.get("frames") for r in records if r["scenario"] == scenario}
+        table[f"frames_{scenario}"] = [frames.get(t) for t in table["tradeoff"]]
     table["strain_axes"] = STRAIN_AXES[settings["material_axes"]]
     return table.reset_index(drop=True)
 

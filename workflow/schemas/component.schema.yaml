@@ -346,6 +346,14 @@ properties:
         exclusiveMinimum: 0
         description: Time between strain frames of the trade-off re-runs (s, compressed time).
         default: 0.005
+      frames:
+        type: integer
+        minimum: 0
+        maximum: 1000
+        description: >
+          ParaView frames (VTU files and a .pvd series) written by each trade-off re-run,
+          equally spaced over the run (-); 0 writes none.
+        default: 20
 $defs:
   weights:
     type: array
