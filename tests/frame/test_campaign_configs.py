@@ -23,12 +23,13 @@ def test_shipped_campaign_is_valid(path):
     assert {"system", "component", "cells"} <= set(config)
 
 
-def _dry_run(tmp_path, text):
+def _dry_run(tmp_path, text, quiet=True):
     configfile = tmp_path / "campaign.yaml"
     configfile.write_text(text)
     env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
     return subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "--quiet", "--configfile", str(configfile)],
+        [sys.executable, "-m", "snakemake", "-n", *(["--quiet"] if quiet else []),
+         "--configfile", str(configfile)],
         cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
 
 
@@ -51,3 +52,16 @@ def test_load_config_refuses_typo_in_a_shipped_campaign(tmp_path):
     path.write_text(text)
     with pytest.raises(ConfigError, match=r"typo\.yaml: config key 'compnent': unknown key"):
         load_config(path)
+
+
+def test_default_campaign_dry_run_plans_every_stage(tmp_path):
+    """The default campaign's DAG reaches every stage and the report (a fresh results folder)."""
+    text = (ROOT / "config" / "config.yaml").read_text().replace(
+        "campaign: default", "campaign: dry-run-check")
+    result = _dry_run(tmp_path, text, quiet=False)
+    assert result.returncode == 0, result.stderr[-2000:]
+    log = result.stdout + result.stderr
+    for rule in ("optimise_system", "ask_population", "evaluate_design", "tell_generation",
+                 "write_report"):
+        assert rule in log
+    assert not (ROOT / "results" / "dry-run-check").exists()  # a dry run writes no results
