@@ -37,6 +37,56 @@ static double quadArea(const wsModel *m, const int *n)
     return 0.5 * wsNorm3(c);
 }
 
+/* Record a contact face for the step-edge pass: reorder its nodes so that
+ * p0 p1 and p3 p2 are the two sides running across the tread (the sides more
+ * nearly parallel to the axle y) and fix the sign that makes the normal
+ * cross(circumferential, across) point out of the body. */
+static void addFace(const wsModel *m, wsContact *c, const int *node, int shellOnly, const int *slot)
+{
+    double P[4][3];
+    for (int a = 0; a < 4; ++a) {
+        P[a][0] = m->X[node[a]];
+        P[a][1] = m->Y[node[a]];
+        P[a][2] = m->Z[node[a]];
+    }
+    double e01[3], e03[3], n[3];
+    for (int k = 0; k < 3; ++k) {
+        e01[k] = P[1][k] - P[0][k];
+        e03[k] = P[3][k] - P[0][k];
+    }
+    wsCross3(e01, e03, n); /* outward for a hex face (its node order) */
+    int across01 = fabs(e01[1]) / (wsNorm3(e01) + 1e-300) >= fabs(e03[1]) / (wsNorm3(e03) + 1e-300);
+    /* order p0 p1 p2 p3 with p0-p1 and p3-p2 across the tread */
+    int order[4];
+    if (across01) {
+        order[0] = 0; order[1] = 1; order[2] = 2; order[3] = 3;
+    } else {
+        order[0] = 0; order[1] = 3; order[2] = 2; order[3] = 1;
+    }
+    int *fn = c->faceNode + 4 * c->nface, *fs = c->faceSlot + 4 * c->nface;
+    for (int a = 0; a < 4; ++a) {
+        fn[a] = node[order[a]];
+        fs[a] = slot[fn[a]];
+    }
+    double q[4][3];
+    for (int a = 0; a < 4; ++a)
+        for (int k = 0; k < 3; ++k) q[a][k] = P[order[a]][k];
+    double circ[3], acr[3], nr[3];
+    for (int k = 0; k < 3; ++k) {
+        circ[k] = 0.5 * (q[2][k] + q[3][k]) - 0.5 * (q[0][k] + q[1][k]);
+        acr[k] = 0.5 * (q[1][k] - q[0][k] + q[2][k] - q[3][k]);
+    }
+    wsCross3(circ, acr, nr);
+    double outward[3] = {n[0], n[1], n[2]};
+    if (shellOnly && m->hub.present) {
+        /* away from the hub centre */
+        for (int k = 0; k < 3; ++k) outward[k] = 0.25 * (q[0][k] + q[1][k] + q[2][k] + q[3][k]) - m->hub.C0[k];
+        outward[1] = 0.0;
+    }
+    c->faceSign[c->nface] = wsDot3(nr, outward) >= 0.0 ? 1.0 : -1.0;
+    c->nface++;
+}
+
 wsStatus wsContact_Setup(wsModel *m)
 {
     wsContact *c = &m->contact;
@@ -83,11 +133,18 @@ wsStatus wsContact_Setup(wsModel *m)
         f[nf++] = x;
     }
     qsort(f, (size_t)nf, sizeof(Face), cmpFace);
+    c->faceNode = wsAlloc((size_t)nf * 4, sizeof(int));
+    c->faceSlot = wsAlloc((size_t)nf * 4, sizeof(int));
+    c->faceSign = wsAlloc((size_t)nf, sizeof(double));
+    c->nface = 0;
     for (int i = 0; i < nf;) {
-        int j = i, nhexf = 0, nshf = 0;
+        int j = i, nhexf = 0, nshf = 0, hexAt = -1;
         while (j < nf && memcmp(f[j].n, f[i].n, sizeof f[i].n) == 0) {
             if (f[j].shell) ++nshf;
-            else ++nhexf;
+            else {
+                ++nhexf;
+                hexAt = j;
+            }
             ++j;
         }
         int all = 1;
@@ -97,6 +154,9 @@ wsStatus wsContact_Setup(wsModel *m)
         if (all && (nshf > 0 || nhexf == 1)) {
             double A = quadArea(m, f[i].node);
             for (int a = 0; a < 4; ++a) c->area[slot[f[i].n[a]]] += 0.25 * A;
+            /* hex face order is outward; a shell without a hex faces away
+             * from the hub centre (or keeps its own normal without a hub) */
+            addFace(m, c, hexAt >= 0 ? f[hexAt].node : f[i].node, hexAt < 0, slot);
         }
         i = j;
     }
@@ -160,6 +220,10 @@ wsStatus wsContact_Setup(wsModel *m)
         meanA = nb ? pow(L / nb, 2.0) : 1e-4;
     }
     for (int q = 0; q < c->n; ++q) c->k[q] = p * (c->area[q] > 0.0 ? c->area[q] : meanA);
+    c->faceK = wsAlloc((size_t)(c->nface > 0 ? c->nface : 1), sizeof(double));
+    c->faceCn = wsAlloc((size_t)(c->nface > 0 ? c->nface : 1), sizeof(double));
+    c->se = wsAlloc((size_t)(c->nface > 0 ? c->nface : 1) * 3, sizeof(double));
+    for (int e = 0; e < c->nface; ++e) c->faceK[e] = p * quadArea(m, c->faceNode + 4 * e);
     c->cn = wsAlloc((size_t)c->n, sizeof(double));
     c->fd = wsAlloc((size_t)c->n * 3, sizeof(double));
     c->ft = wsAlloc((size_t)c->n * 3, sizeof(double));
@@ -230,6 +294,86 @@ void wsContact_SetDamping(wsModel *m)
     /* c_n = 2 zeta sqrt(k m) with the node's translational mass */
     wsContact *c = &m->contact;
     for (int q = 0; q < c->n; ++q) c->cn[q] = 2.0 * c->dampingRatio * sqrt(c->k[q] * m->mass[c->node[q]]);
+    for (int e = 0; e < c->nface; ++e) {
+        double mf = 0.0;
+        for (int a = 0; a < 4; ++a) mf += m->mass[c->faceNode[4 * e + a]];
+        c->faceCn[e] = 2.0 * c->dampingRatio * sqrt(c->faceK[e] * mf);
+    }
+}
+
+/* The step's edge (the line x = x0, z = Z + h along y) against the contact
+ * faces. Node-to-surface contact alone lets the sharp edge slip between two
+ * tread nodes and hang inside the tread (the nodes either side then push on
+ * the front and top faces, not on the edge). A face that the edge is behind
+ * is pushed back into the body, with the stiffness of its nodes together
+ * (penalty times face area), the force shared by its four nodes at the line
+ * where the edge crosses it; friction as for the nodes. */
+static void edgeContact(wsModel *m, double dt, double *elastic, double *dSpring, double ftot[3])
+{
+    wsContact *c = &m->contact;
+    double ex = c->obsX, ez = c->groundZ + c->obsH;
+    for (int e = 0; e < c->nface; ++e) {
+        const int *nd = c->faceNode + 4 * e;
+        double q[4][3];
+        for (int a = 0; a < 4; ++a) {
+            q[a][0] = m->x[nd[a]];
+            q[a][1] = m->y[nd[a]];
+            q[a][2] = m->z[nd[a]];
+        }
+        double m0[3], circ[3], acr[3];
+        for (int k = 0; k < 3; ++k) {
+            m0[k] = 0.5 * (q[0][k] + q[1][k]);
+            circ[k] = 0.5 * (q[2][k] + q[3][k]) - m0[k];
+            acr[k] = 0.5 * (q[1][k] - q[0][k] + q[2][k] - q[3][k]);
+        }
+        /* where the edge crosses the face: along its circumferential middle
+         * line, in the x-z plane (the edge runs along y); half-open so that an
+         * edge on the line two faces share is taken by one of them */
+        double cl2 = circ[0] * circ[0] + circ[2] * circ[2];
+        double xi = cl2 > 0.0 ? ((ex - m0[0]) * circ[0] + (ez - m0[2]) * circ[2]) / cl2 : -1.0;
+        double *s = c->se + 3 * e;
+        if (!(xi >= 0.0 && xi < 1.0)) {
+            releaseSpring(c->faceK[e], s, dSpring);
+            continue;
+        }
+        double n[3], P[3];
+        wsCross3(circ, acr, n);
+        double nn = wsNorm3(n);
+        for (int k = 0; k < 3; ++k) {
+            n[k] *= c->faceSign[e] / (nn > 0.0 ? nn : 1.0);
+            P[k] = m0[k] + xi * circ[k];
+        }
+        /* penetration of the edge behind the face; a face farther than its own
+         * length from the edge is on another part of the body */
+        double g = (P[0] - ex) * n[0] + (P[2] - ez) * n[2];
+        if (!(g > 0.0 && g < sqrt(cl2)) || fabs(n[1]) > 0.7) {
+            releaseSpring(c->faceK[e], s, dSpring);
+            continue;
+        }
+        double w[4] = {0.5 * (1.0 - xi), 0.5 * (1.0 - xi), 0.5 * xi, 0.5 * xi};
+        double v[3] = {0, 0, 0};
+        for (int a = 0; a < 4; ++a) {
+            v[0] += w[a] * m->vx[nd[a]];
+            v[1] += w[a] * m->vy[nd[a]];
+            v[2] += w[a] * m->vz[nd[a]];
+        }
+        /* the edge pushes the face into the body: along the inward normal */
+        double in[3] = {-n[0], -n[1], -n[2]};
+        double f[3], damped[3] = {0, 0, 0}, tang[3] = {0, 0, 0};
+        double fn = faceForce(c->faceK[e], c->faceCn[e], c->obsMu, in, g, v, s, dt, f, elastic, dSpring, damped, tang);
+        for (int a = 0; a < 4; ++a) {
+            int i = nd[a], qs = c->faceSlot[4 * e + a];
+            m->fix[i] += w[a] * f[0];
+            m->fiy[i] += w[a] * f[1];
+            m->fiz[i] += w[a] * f[2];
+            c->fn[qs] += w[a] * fn;
+            for (int k = 0; k < 3; ++k) {
+                c->fd[3 * qs + k] += w[a] * damped[k];
+                c->ft[3 * qs + k] += w[a] * tang[k];
+            }
+        }
+        for (int k = 0; k < 3; ++k) ftot[k] += f[k];
+    }
 }
 
 void wsContact_Apply(wsModel *m, double dt)
@@ -275,8 +419,10 @@ void wsContact_Apply(wsModel *m, double dt)
         }
         if (!inStep) releaseSpring(k, c->so + 3 * q, &dSpring);
         c->fn[q] = fnTot;
-        if (fnTot > 0.0) area += c->area[q];
     }
+    if (c->obstacle) edgeContact(m, dt, &elastic, &dSpring, ftot);
+    for (int q = 0; q < c->n; ++q)
+        if (c->fn[q] > 0.0) area += c->area[q];
     c->elasticEnergy = elastic;
     c->springChange = dSpring;
     c->areaInContact = area;

@@ -28,7 +28,11 @@ static double driveRamp(const wsModel *m, double t)
     if (t < ts) return 0.0;
     if (tr <= 0.0) return 1.0;
     double r = (t - ts) / tr;
-    return r > 1.0 ? 1.0 : r;
+    if (r >= 1.0) return 1.0;
+    /* smooth: 3 r^2 - 2 r^3, so the hub's acceleration starts and ends at zero
+     * and the ramp does not strike the wheel's slow modes (the hub travels the
+     * same distance as with the linear ramp) */
+    return m->hub.rampLinear ? r : r * r * (3.0 - 2.0 * r);
 }
 
 void wsHub_Advance(wsModel *m, double t, double dt, double dtv, double loadFactor, double damping)

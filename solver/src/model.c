@@ -100,11 +100,17 @@ static wsStatus readOutput(wsModel *m)
     wsOutputDef *o = &m->output;
     memset(o, 0, sizeof *o);
     o->watchSet = -1;
+    o->objectiveStart = -1.0;
     if (s || !c) return s;
-    const char *const allowed[] = {"HISTORY_DT", "STRAINS", "STRAIN_DT", "FRAMES", "NODES", "ELEMENTS", "WATCH", NULL};
+    const char *const allowed[] = {"HISTORY_DT", "STRAINS", "STRAIN_DT", "FRAMES", "NODES", "ELEMENTS", "WATCH", "OBJECTIVE_START", NULL};
     if ((s = wsCard_Allow(d, c, allowed))) return s;
     if ((s = wsCard_NoData(d, c))) return s;
     long frames;
+    if (wsCard_Find(c, "OBJECTIVE_START")) {
+        if ((s = wsCard_Double(d, c, "OBJECTIVE_START", 0, 0.0, 0.0, 1e6, 0, &o->objectiveStart))) return s;
+        if (!(o->objectiveStart < m->control.driveTime))
+            return wsCard_Error(d, c, "OBJECTIVE_START of *OUTPUT must be less than DRIVE_TIME of *CONTROL");
+    }
     if ((s = wsCard_Double(d, c, "HISTORY_DT", 0, 0.0, 0.0, 1e6, 1, &o->historyDt))) return s;
     if ((s = wsCard_Double(d, c, "STRAIN_DT", 0, 0.0, 0.0, 1e6, 1, &o->strainDt))) return s;
     if (!wsCard_Find(c, "HISTORY_DT")) o->historyDt = 0.0;
@@ -126,7 +132,7 @@ static wsStatus readHub(wsModel *m)
     wsHub *h = &m->hub;
     memset(h, 0, sizeof *h);
     if (s || !c) return s;
-    const char *const allowed[] = {"NSET", "MASS", "LOAD", "OMEGA", "VX", "VY", "RAMP", "INERTIA", NULL};
+    const char *const allowed[] = {"NSET", "MASS", "LOAD", "OMEGA", "VX", "VY", "RAMP", "RAMP_SHAPE", "INERTIA", NULL};
     if ((s = wsCard_Allow(d, c, allowed))) return s;
     if ((s = wsCard_NoData(d, c))) return s;
     if ((s = nodeSet(m, c, "NSET", &h->set))) return s;
@@ -137,6 +143,11 @@ static wsStatus readHub(wsModel *m)
     if ((s = wsCard_Double(d, c, "VY", 0, 0.0, -1e4, 1e4, 0, &h->vy))) return s;
     if ((s = wsCard_Double(d, c, "RAMP", 0, 0.0, 0.0, 1e6, 0, &h->ramp))) return s;
     if ((s = wsCard_Double(d, c, "INERTIA", 0, 0.0, 0.0, 1e9, 0, &h->inertia))) return s;
+    const char *shape;
+    if ((s = wsCard_String(d, c, "RAMP_SHAPE", 0, &shape))) return s;
+    if (!shape || strcasecmp(shape, "SMOOTH") == 0) h->rampLinear = 0;
+    else if (strcasecmp(shape, "LINEAR") == 0) h->rampLinear = 1;
+    else return wsCard_Error(d, c, "RAMP_SHAPE of *HUB must be SMOOTH or LINEAR");
     h->present = 1;
     const wsSet *set = &m->mesh.sets[h->set];
     for (int i = 0; i < set->n; ++i) {
@@ -738,10 +749,15 @@ static void buildSelective(wsModel *m)
 static void setupTimeStep(wsModel *m)
 {
     double *kNode = wsAlloc((size_t)m->nn, sizeof(double));
+    double *kNodeSelective = wsAlloc((size_t)m->nn, sizeof(double));
     /* the contact springs count 4 times (omega_c dt <= 0.9 at SAFETY 0.9):
-     * a node starting to touch then gains little energy (no chatter) */
-    double factor = 4.0 * (m->contact.obstacle ? 2.0 : 1.0);
-    for (int c = 0; c < m->contact.n; ++c) kNode[m->contact.node[c]] = factor * m->contact.k[c];
+     * a node starting to touch then gains little energy (no chatter); twice
+     * that with an obstacle (a node can press on ground and step at once) */
+    double factor = m->contact.obstacle ? 2.0 : 1.0;
+    for (int c = 0; c < m->contact.n; ++c) {
+        kNode[m->contact.node[c]] = 4.0 * factor * m->contact.k[c];
+        kNodeSelective[m->contact.node[c]] = factor * m->contact.k[c];
+    }
     double safety = m->control.safety;
     assembleMasses(m, 1);
     for (int i = 0; i < m->nn; ++i) {
@@ -786,7 +802,14 @@ static void setupTimeStep(wsModel *m)
                 assembleMasses(m, 0);
                 if (!changed) break;
             }
-            if (m->control.selective) selectElements(m, kNode, lamT);
+            /* a selectively scaled node carries the mass of its elements'
+             * deformation modes too: its spring alone is far slower than
+             * k_i / m_i (a single node: about 1/50 of it in omega^2 at 200-fold
+             * scaling), so the rigorous bound without the chatter margin is
+             * kept there; otherwise doubling the penalty would turn a scaled
+             * tread band to conventional scaling and give it 200 times its
+             * rolling inertia */
+            if (m->control.selective) selectElements(m, kNodeSelective, lamT);
             /* a last rise of 0.1 % covers what the loop left */
             m->dt = target / 1.001;
         } else {
@@ -805,6 +828,7 @@ static void setupTimeStep(wsModel *m)
     for (int e = 0; e < m->nsms; ++e) m->addedMass += m->smsMu[e] * (m->smsStart[e + 1] - m->smsStart[e]);
     if (m->addedMass < 0.0) m->addedMass = 0.0;
     wsFree(kNode);
+    wsFree(kNodeSelective);
 }
 
 static wsStatus applyInitialVelocity(wsModel *m)

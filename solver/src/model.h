@@ -18,6 +18,7 @@ typedef struct wsOutputDef {
     double historyDt, strainDt;   /* s, 0: default */
     int strains, frames, nodes, elements;
     int watchSet;                 /* index in mesh sets or -1 */
+    double objectiveStart;        /* s into the drive phase; < 0: the hub's ramp */
 } wsOutputDef;
 
 typedef struct wsBoundary {
@@ -35,6 +36,7 @@ typedef struct wsLoad {
 typedef struct wsHub {
     int present, set;
     double mass, load, omega, vx, vy, ramp, inertia;
+    int rampLinear;        /* RAMP_SHAPE=LINEAR (1) or SMOOTH (0) */
     double C0[3];          /* reference centre */
     /* state */
     double c[3], v[3], theta, w;  /* centre, velocity (n+1/2), angle, spin (n+1/2) */
@@ -59,6 +61,15 @@ typedef struct wsContact {
     double groundZ, mu, penalty;
     int obstacle;
     double obsX, obsH, obsMu;
+    /* contact faces (tread quads), for the step edge against the faces:
+     * nodes p0 p1 on one side across the tread, p2 p3 on the other */
+    int nface;
+    int *faceNode;    /* 4 per face, global node indices */
+    int *faceSlot;    /* 4 per face, contact slots */
+    double *faceSign; /* +1/-1: orientation of cross(circumferential, across) outward */
+    double *faceK;    /* penalty stiffness of the face (N/m) = p * area */
+    double *faceCn;   /* normal damping coefficient (N s/m) */
+    double *se;       /* stick springs (3 per face) of the step edge */
     /* results of the last step */
     double areaInContact, elasticEnergy, frictionDissipated;
     double force[3];  /* total force of ground and step on the body (N) */
@@ -153,5 +164,7 @@ struct wsModel {
 
 /* Build everything from the deck (model.c). */
 wsStatus wsModel_Build(wsModel *m, wsError *err);
+/* Start of the measured part of the drive phase, s after settling (run.c). */
+double wsModel_ObjectiveStart(const wsModel *m);
 
 #endif

@@ -289,6 +289,7 @@ wsStatus wsOutput_Close(wsOutputFiles *o, const wsModel *m, int failed, double w
     jnum(f, "dt_used", m->dt, 0);
     jnum(f, "added_mass", m->addedMass, 0);
     jnum(f, "added_mass_ratio", m->physMass > 0.0 ? m->addedMass / m->physMass : 0.0, 0);
+    jnum(f, "objective_start", wsModel_ObjectiveStart(m), 0);
     jnum(f, "max_lateral_deflection", m->maxLat, 0);
     jnum(f, "rms_contact_area", m->nDrive > 0 ? sqrt(m->sumArea2 / drive) : 0.0, 0);
     jnum(f, "max_torsional_deflection", m->maxTors, 0);

@@ -51,27 +51,41 @@ void wsDestroyModel(wsModel *m)
                  m->shMass, m->shLam, m->shScale, m->shEnergy, m->shLen, m->bmElem, m->bmNode, m->bmMat,
                  m->bmK, m->bmE0, m->bmL0, m->bmArea, m->bmMass, m->bmLam, m->bmScale, m->bmEnergy, m->bc,
                  m->load, m->contact.node, m->contact.area, m->contact.k, m->contact.sg, m->contact.so,
-                 m->contact.fn, m->contact.cn, m->contact.fd, m->contact.ft, m->hexSms, m->shSms, m->bmSms, m->smsStart, m->smsLocal, m->smsGlobal, m->smsOf, m->smsMu, m->smsMass, m->smsDiag};
+                 m->contact.fn, m->contact.cn, m->contact.fd, m->contact.ft, m->contact.faceNode, m->contact.faceSlot, m->contact.faceSign, m->contact.faceK, m->contact.faceCn, m->contact.se, m->hexSms, m->shSms, m->bmSms, m->smsStart, m->smsLocal, m->smsGlobal, m->smsOf, m->smsMu, m->smsMass, m->smsDiag};
     for (size_t i = 0; i < sizeof p / sizeof p[0]; ++i) wsFree(p[i]);
     wsFree(m);
 }
 
-/* Objective figures over the drive phase. The maxima are taken over means of
- * 200 equal windows of the drive phase, so that a single-step spike (a node
- * entering the contact patch) cannot set them; RMS area and mean forces use
- * every step. */
+/* Start of the measured part of the drive phase (s after the settling). */
+double wsModel_ObjectiveStart(const wsModel *m)
+{
+    double td = m->control.driveTime, t0 = m->output.objectiveStart;
+    if (t0 >= 0.0) return t0;
+    /* default: the steady drive after the hub's ramp (the ramp is a start-up
+     * device of the simulation, not part of the quasi-static manoeuvre) */
+    return m->hub.present && m->hub.ramp < td ? m->hub.ramp : 0.0;
+}
+
+/* Objective figures over the measured part of the drive phase (from
+ * OBJECTIVE_START on). The maxima are taken over means of 200 equal windows of
+ * it, so that a single-step spike (a node entering the contact patch) cannot
+ * set them; the RMS area uses every step; the mean hub forces every step of the
+ * second half of the drive phase. */
 static void accumulate(wsModel *m, int last)
 {
-    double ts = m->control.settleTime, td = m->control.driveTime;
-    if (wsModel_Phase(m, m->t) != 1 || td <= 0.0) return;
-    m->nDrive++;
-    m->sumArea2 += m->contact.areaInContact * m->contact.areaInContact;
-    if (m->t >= ts + 0.5 * td) {
+    double settle = m->control.settleTime, drive = m->control.driveTime;
+    if (wsModel_Phase(m, m->t) != 1 || drive <= 0.0) return;
+    if (m->t >= settle + 0.5 * drive) {
         m->nDriveHalf++;
         m->sumTorque += m->hub.torque;
         m->sumFx += m->hub.fx;
         m->sumFy += m->hub.fy;
     }
+    /* the measured window [ts, ts + td] */
+    double ts = settle + wsModel_ObjectiveStart(m), td = settle + drive - ts;
+    if (m->t < ts || td <= 0.0) return;
+    m->nDrive++;
+    m->sumArea2 += m->contact.areaInContact * m->contact.areaInContact;
     long win = (long)floor((m->t - ts) / td * 200.0);
     if (win > 199) win = 199;
     if (win != m->window && m->windowCount > 0) {

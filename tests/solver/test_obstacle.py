@@ -73,3 +73,44 @@ def test_block_rests_on_step_top(case):
     watch = pd.read_csv(run.outdir / "watch.csv")
     sink = -watch["uz"].iloc[-1]
     assert 0 < sink < 1e-3 * size[2], f"block sank {sink:.3e} m into the step top"
+
+
+def test_rigid_wheel_climbs_over_step_edge(case):
+    """A near-rigid wheel pushed over the step's edge rides on the edge, not between nodes.
+
+    Frictionless ground and step, no spin, the hub pushed along +x under the load W. Once the
+    wheel has left the ground it rests on the edge (x0, h): its centre is on the circle of
+    radius R about the edge, z_c = h + sqrt(R^2 - (x0 - x_c)^2), to the facet sagitta
+    R (1 - cos(pi / n)) = 0.29 mm for n = 72 facets and the penetration (~0.01 mm here).
+    A sharp edge seen by the tread nodes alone slips between the two nodes of a facet and
+    the wheel hangs off that circle (2.6 mm low to 52 mm high on this wheel, measured).
+    """
+    from wheel_model import wheel_mesh
+
+    radius, step_h, weight = 0.305, 0.03, 490.5
+    # stiff (contact penetration ~0.01 mm) but light
+    wheel = wheel_mesh(n_radial=2, n_circ=72, n_axial=2)
+    front = np.sqrt(radius ** 2 - (radius - step_h) ** 2)
+    x0, v, ramp, drive = front + 0.004, 0.15, 0.02, 0.75
+    body = "\n".join([
+        isotropic("STIFF", 2.0e9, 0.3, 100.0).strip(),
+        "*SOLID SECTION, ELSET=WHEEL, MATERIAL=STIFF",
+        "*SHELL SECTION, ELSET=BAND, MATERIAL=STIFF, THICKNESS=0.005",
+        f"*HUB, NSET=HUB, MASS=10.0, LOAD={weight:.17g}, OMEGA=0.0, VX={v:.17g}, VY=0.0, RAMP={ramp:.17g}",
+        "*GROUND, Z=0.0, MU=0.0",
+        f"*OBSTACLE, X={x0:.17g}, HEIGHT={step_h:.17g}, MU=0.0",
+        "*CONTACT, NSET=TREAD",
+        f"*CONTROL, SETTLE_TIME=0.05, DRIVE_TIME={drive:.17g}, DAMPING=2000.0, DRIVE_DAMPING=50.0, DT=2e-5",
+        "*OUTPUT, HISTORY_DT=0.001",
+    ]) + "\n"
+    run = case(wheel.mesh, body, timeout=600)
+    history = run.history()
+    # on the edge, past the hop of the first touch (at 0.15 m/s the wheel leaves the
+    # edge for ~1 mm), and short of the top
+    riding = history[(history["phase"] == 1) & (history["hub_z"] > radius + 0.004)
+                     & (x0 - history["hub_x"] > 0.02) & (x0 - history["hub_x"] < 0.1)]
+    assert len(riding) > 100, f"the wheel did not climb: hub_z up to {history['hub_z'].max():.4f} m"
+    geometric = step_h + np.sqrt(radius ** 2 - (x0 - riding["hub_x"]) ** 2)
+    off = riding["hub_z"] - geometric
+    assert off.abs().max() < 0.5e-3, (
+        f"hub centre {off.min() * 1e3:.2f} to {off.max() * 1e3:.2f} mm off the circle about the edge")
