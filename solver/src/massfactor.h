@@ -1,0 +1,30 @@
+/* Exact solve of the selective mass matrix: reverse Cuthill-McKee ordering and
+ * an envelope (profile) Cholesky factor L L^T, built once, solved every step.
+ *
+ * The matrix is the scalar ns x ns M = diag(m) + sum_e mu_e (I - 1 1^T / n_e),
+ * element e acting on the n_e local node numbers local[start[e] .. start[e+1]-1]
+ * (the same matrix for x, y and z). */
+#ifndef WS_MASSFACTOR_H
+#define WS_MASSFACTOR_H
+#include "core.h"
+
+typedef struct wsMassFactor wsMassFactor;
+
+typedef enum wsMassFactorStatus {
+    ws_mfOk = 0,
+    ws_mfTooLarge,   /* the envelope would exceed maxEntries */
+    ws_mfPivot       /* non-positive (or numerically lost) pivot */
+} wsMassFactorStatus;
+
+/* Factor M; NULL with *status set when the envelope would exceed maxEntries
+ * doubles or a pivot is not positive (the caller keeps its iterative solve). */
+wsMassFactor *wsMassFactor_Build(int n, const double *mass, int ne, const int *start, const int *local,
+                                 const double *mu, double maxEntries, wsMassFactorStatus *status);
+/* x = M^-1 b for 3 right-hand sides, in place: b[3 j + k] is component k at
+ * local node j. Fixed order of operations (deterministic). */
+void wsMassFactor_Solve(wsMassFactor *f, double *b);
+/* Doubles in the envelope of L. */
+long wsMassFactor_Entries(const wsMassFactor *f);
+void wsMassFactor_Free(wsMassFactor *f);
+
+#endif
