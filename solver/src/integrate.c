@@ -7,6 +7,7 @@
 #include "hex8.h"
 #include "hub.h"
 #include "la.h"
+#include "massfactor.h"
 #include "material.h"
 #include "shell4.h"
 
@@ -234,9 +235,10 @@ static void massApply(const wsModel *m, const double *x, double *y)
 }
 
 /* Accelerations a = M^-1 f of the free nodes (component-major 3 x nn):
- * lumped division, and for the nodes of selectively scaled elements a
- * Jacobi-preconditioned conjugate gradient warm started from the previous
- * step, to a relative residual cgTol. */
+ * lumped division, and for the nodes of selectively scaled elements the
+ * exact solve with the Cholesky factor of the constant mass matrix, or
+ * without one a Jacobi-preconditioned conjugate gradient warm started from
+ * the previous step, to a relative residual cgTol. */
 static void accelerations(wsModel *m, wsWork *w)
 {
     int nn = m->nn, ns = m->nsmsNodes;
@@ -245,6 +247,19 @@ static void accelerations(wsModel *m, wsWork *w)
     for (int k = 0; k < 3; ++k)
         for (int i = 0; i < nn; ++i) a[k * nn + i] = freeNode(m, i) ? f[k][i] / m->mass[i] : 0.0;
     if (m->nsms == 0) return;
+    if (m->massFactor) {
+        double *b = w->cgX;
+        for (int j = 0; j < ns; ++j) {
+            int i = m->smsGlobal[j];
+            for (int k = 0; k < 3; ++k) b[3 * j + k] = f[k][i];
+        }
+        wsMassFactor_Solve(m->massFactor, b);
+        for (int j = 0; j < ns; ++j) {
+            int i = m->smsGlobal[j];
+            for (int k = 0; k < 3; ++k) a[k * nn + i] = b[3 * j + k];
+        }
+        return;
+    }
     double *x = w->cgX, *r = w->cgR, *z = w->cgZ, *p = w->cgP, *q = w->cgQ;
     /* start from the linear extrapolation of the last two solutions */
     for (int l = 0; l < 3 * ns; ++l) {

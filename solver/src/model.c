@@ -10,6 +10,7 @@
 #include "contact.h"
 #include "hex8.h"
 #include "la.h"
+#include "massfactor.h"
 #include "shell4.h"
 
 /* Element families this build implements. */
@@ -68,10 +69,11 @@ static wsStatus readControl(wsModel *m)
     k->safety = 0.9;
     k->maxSteps = 50000000L;
     k->selective = 1;
+    k->massSolverCg = 0;
     if (s) return s;
     if (!c) return ws_ok;
     const char *const allowed[] = {"SETTLE_TIME", "DRIVE_TIME", "DAMPING", "DRIVE_DAMPING", "DT",
-                                   "MAX_STEPS", "GRAVITY", "ENERGY_TOL", "SAFETY", "MASS_SCALING", NULL};
+                                   "MAX_STEPS", "GRAVITY", "ENERGY_TOL", "SAFETY", "MASS_SCALING", "MASS_SOLVER", NULL};
     if ((s = wsCard_Allow(d, c, allowed))) return s;
     if ((s = wsCard_NoData(d, c))) return s;
     if ((s = wsCard_Double(d, c, "SETTLE_TIME", 0, 0.0, 0.0, 1e6, 0, &k->settleTime))) return s;
@@ -89,6 +91,11 @@ static wsStatus readControl(wsModel *m)
     if (!ms || strcasecmp(ms, "SELECTIVE") == 0) k->selective = 1;
     else if (strcasecmp(ms, "CONVENTIONAL") == 0) k->selective = 0;
     else return wsCard_Error(d, c, "MASS_SCALING of *CONTROL must be SELECTIVE or CONVENTIONAL");
+    const char *mv;
+    if ((s = wsCard_String(d, c, "MASS_SOLVER", 0, &mv))) return s;
+    if (!mv || strcasecmp(mv, "AUTO") == 0) k->massSolverCg = 0;
+    else if (strcasecmp(mv, "CG") == 0) k->massSolverCg = 1;
+    else return wsCard_Error(d, c, "MASS_SOLVER of *CONTROL must be AUTO or CG");
     return ws_ok;
 }
 
@@ -733,6 +740,18 @@ static void buildSelective(wsModel *m)
     }
 }
 
+/* The selective mass matrix is constant: factor it once (envelope Cholesky in
+ * reverse Cuthill-McKee order) unless MASS_SOLVER=CG, the envelope would pass
+ * 3e7 doubles (240 MB) or a pivot is not positive; the step then keeps the
+ * conjugate gradient. */
+static void setupMassSolver(wsModel *m)
+{
+    m->massFactor = NULL;
+    if (m->nsms == 0 || m->control.massSolverCg) return;
+    wsMassFactorStatus st;
+    m->massFactor = wsMassFactor_Build(m->nsmsNodes, m->smsMass, m->nsms, m->smsStart, m->smsLocal, m->smsMu, 3e7, &st);
+}
+
 /* Stable step and mass scaling (see DECK.md: element eigenvalue bound plus the
  * contact springs, conventional per-element scaling to the target step). */
 static void setupTimeStep(wsModel *m)
@@ -801,6 +820,7 @@ static void setupTimeStep(wsModel *m)
         m->physMass += m->massPhys[i];
     }
     buildSelective(m);
+    setupMassSolver(m);
 
     for (int e = 0; e < m->nsms; ++e) m->addedMass += m->smsMu[e] * (m->smsStart[e + 1] - m->smsStart[e]);
     if (m->addedMass < 0.0) m->addedMass = 0.0;

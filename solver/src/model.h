@@ -12,6 +12,7 @@ typedef struct wsControlDef {
     double energyTol, safety;
     long maxSteps;
     int selective;                 /* selective mass scaling (1) or conventional (0) */
+    int massSolverCg;              /* MASS_SOLVER: 1 CG always, 0 AUTO (factor when it fits) */
 } wsControlDef;
 
 typedef struct wsOutputDef {
@@ -133,6 +134,7 @@ struct wsModel {
     double *smsMass, *smsDiag; /* lumped mass, Jacobi preconditioner (local) */
     long cgIterations;
     double cgTol;        /* relative residual of the mass solve */
+    struct wsMassFactor *massFactor; /* exact solve (massfactor.h), NULL: the CG */
 
     /* time stepping */
     double dtStable, dt, addedMass, physMass;

@@ -300,6 +300,8 @@ wsStatus wsOutput_Close(wsOutputFiles *o, const wsModel *m, int failed, double w
     jnum(f, "ke_ie_ratio", m->ie > 0.0 ? m->ke / m->ie : 0.0, 0);
     fprintf(f, "  \"n_elements\": %d,\n  \"n_nodes\": %d,\n", m->mesh.ne, m->nn);
     jnum(f, "penalty", m->contact.penalty, 0);
+    /* how the selective mass matrix was solved: factor, iterations, or none to solve */
+    fprintf(f, "  \"mass_solver\": \"%s\",\n", m->massFactor ? "cholesky" : m->nsms > 0 ? "cg" : "lumped");
     fprintf(f, "  \"profile\": {\"gather\": %.4g, \"kernel\": %.4g, \"scatter\": %.4g, \"contact\": %.4g, "
                "\"accelerations\": %.4g, \"boundary\": %.4g, \"update\": %.4g, \"output\": %.4g, \"total\": %.4g}\n}\n",
             m->prof.gather, m->prof.kernel, m->prof.scatter, m->prof.contact, m->prof.accel, m->prof.bc,

@@ -5,6 +5,7 @@
 #include <string.h>
 #include "hub.h"
 #include "integrate.h"
+#include "massfactor.h"
 #include "model.h"
 #include "output.h"
 
@@ -42,6 +43,7 @@ void wsDestroyModel(wsModel *m)
     if (!m) return;
     wsMesh_Free(&m->mesh);
     wsFreeDeck(&m->deck);
+    wsMassFactor_Free(m->massFactor);
     void *p[] = {m->mat, m->X, m->Y, m->Z, m->x, m->y, m->z, m->vx, m->vy, m->vz, m->fx, m->fy, m->fz,
                  m->fix, m->fiy, m->fiz, m->rx, m->ry, m->rz, m->mass, m->massPhys, m->active, m->fixMask,
                  m->hubNode, m->hasRot, m->qw, m->qx, m->qy, m->qz, m->wx, m->wy, m->wz, m->mx, m->my, m->mz,
