@@ -114,14 +114,22 @@ static void rcm(int n, const int *as, const int *adj, int *perm)
 {
     int *numbered = wsAlloc((size_t)n, sizeof(int)), *level = wsAlloc((size_t)n, sizeof(int));
     int *order = wsAlloc((size_t)n, sizeof(int));
-    int count = 0;
-    for (int j = 0; j < n; ++j) level[j] = -1;
+    int count = 0, next = 0, maxDeg = 0;
+    for (int j = 0; j < n; ++j) {
+        level[j] = -1;
+        if (as[j + 1] - as[j] > maxDeg) maxDeg = as[j + 1] - as[j];
+    }
+    /* nodes by increasing degree, ties by number (counting sort): the
+     * components start from their first unnumbered node in this order */
+    int *byDeg = wsAlloc((size_t)n, sizeof(int)), *cnt0 = wsAlloc((size_t)maxDeg + 2, sizeof(int));
+    for (int j = 0; j < n; ++j) cnt0[as[j + 1] - as[j] + 1]++;
+    for (int d = 0; d <= maxDeg; ++d) cnt0[d + 1] += cnt0[d];
+    for (int j = 0; j < n; ++j) byDeg[cnt0[as[j + 1] - as[j]]++] = j;
+    wsFree(cnt0);
     for (;;) {
-        /* the unnumbered node of least degree, lowest number first */
-        int root = -1;
-        for (int j = 0; j < n; ++j)
-            if (!numbered[j] && (root < 0 || as[j + 1] - as[j] < as[root + 1] - as[root])) root = j;
-        if (root < 0) break;
+        while (next < n && numbered[byDeg[next]]) ++next;
+        if (next == n) break;
+        int root = byDeg[next];
         int depth, ls, cnt;
         for (int it = 0; it < 20; ++it) {
             cnt = bfs(root, as, adj, numbered, level, order, &depth, &ls);
@@ -155,6 +163,7 @@ static void rcm(int n, const int *as, const int *adj, int *perm)
     wsFree(numbered);
     wsFree(level);
     wsFree(order);
+    wsFree(byDeg);
 }
 
 wsMassFactor *wsMassFactor_Build(int n, const double *mass, int ne, const int *start, const int *local,
@@ -222,7 +231,9 @@ wsMassFactor *wsMassFactor_Build(int n, const double *mass, int ne, const int *s
         }
         double aii = L[oi + i], d = aii;
         for (int k = fi; k < i; ++k) d -= L[oi + k] * L[oi + k];
-        if (!(d > 1e-12 * aii) || !isfinite(d)) {
+        /* a pivot below 1e-10 of its diagonal: numerically singular (a real
+         * model's condition number is about the largest mass scale) */
+        if (!(d > 1e-10 * aii) || !isfinite(d)) {
             *status = ws_mfPivot;
             wsMassFactor_Free(f);
             return NULL;
