@@ -32,7 +32,7 @@ import meshio
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "tests" / "solver"))
 
-from wheel_model import scenario_deck, wheel_mesh  # noqa: E402  (test-side mesh generator)
+from wheel_model import POLICY, scenario_deck, wheel_mesh  # noqa: E402  (test-side mesh generator)
 
 TARGET_WALL_S = 10.0
 TARGET_US_PER_ELEMENT_STEP = 1.0
@@ -46,11 +46,17 @@ def parse_args(argv=None):
     parser.add_argument("--n-radial", type=int, default=2)
     parser.add_argument("--n-circ", type=int, default=86)
     parser.add_argument("--n-axial", type=int, default=10)
-    parser.add_argument("--dt", type=float, default=5e-5, help="mass-scaling target step (s)")
-    parser.add_argument("--compression", type=float, default=4.0, help="drive-time compression factor")
-    parser.add_argument("--settle-time", type=float, default=0.1, help="settling time (s)")
-    parser.add_argument("--maneuver-time", type=float, default=0.5, help="uncompressed maneuver drive time (s)")
-    parser.add_argument("--obstacle-time", type=float, default=1.0, help="uncompressed obstacle drive time (s)")
+    # defaults: the policy whose quasi-static validity tests/solver/test_quasi_static.py checks
+    parser.add_argument("--dt", type=float, default=POLICY["dt"], help="mass-scaling target step (s)")
+    parser.add_argument("--compression", type=float, default=POLICY["compression"], help="drive-time compression factor")
+    parser.add_argument("--settle-time", type=float, default=POLICY["settle_time"], help="settling time (s)")
+    parser.add_argument("--ramp", type=float, default=POLICY["real_ramp"], help="uncompressed hub ramp (s)")
+    parser.add_argument("--drive-damping", type=float, default=POLICY["drive_damping"],
+                        help="damping relative to the hub while driving (1/s)")
+    parser.add_argument("--maneuver-time", type=float, default=POLICY["real_drive_time"]["maneuver"],
+                        help="uncompressed maneuver drive time (s)")
+    parser.add_argument("--obstacle-time", type=float, default=POLICY["real_drive_time"]["obstacle"],
+                        help="uncompressed obstacle drive time (s)")
     parser.add_argument("--mass-scaling", choices=["SELECTIVE", "CONVENTIONAL"], default=None,
                         help="MASS_SCALING of *CONTROL (default: the solver's)")
     parser.add_argument("--json", type=Path, help="also write the results here")
@@ -82,12 +88,14 @@ def main(argv=None):
     wheel = wheel_mesh(n_radial=args.n_radial, n_circ=args.n_circ, n_axial=args.n_axial)
     meshio.write(workdir / "wheel.inp", wheel.mesh, file_format="abaqus")
     print(f"{version}; wheel {wheel.n_hex} hexahedra + {wheel.n_shell} shells; DT {args.dt:g} s, "
-          f"compression {args.compression:g}, settle {args.settle_time:g} s; {args.repeat} runs per scenario")
+          f"compression {args.compression:g}, settle {args.settle_time:g} s, ramp {args.ramp:g} s, "
+          f"drive damping {args.drive_damping:g} 1/s; {args.repeat} runs per scenario")
     results = {}
     for scenario, real_time in (("maneuver", args.maneuver_time), ("obstacle", args.obstacle_time)):
         deck = workdir / f"{scenario}.deck"
         deck.write_text(scenario_deck(scenario, settle_time=args.settle_time, real_drive_time=real_time,
-                                      compression=args.compression, dt=args.dt,
+                                      compression=args.compression, dt=args.dt, real_ramp=args.ramp,
+                                      drive_damping=args.drive_damping,
                                       extra_control=f", MASS_SCALING={args.mass_scaling}" if args.mass_scaling else ""))
         walls, summaries = [], []
         for k in range(args.repeat):

@@ -144,6 +144,15 @@ SCENARIOS = {
     "obstacle": dict(load=490.5, omega=0.29, vx=0.1, vy=0.0, mu=0.3),
 }
 
+#: The numerical devices of a drive run on the thesis-size wheel, checked by
+#: test_quasi_static.py (halving the added mass or the compression, or doubling the
+#: penalty) and timed by solver/bench/bench_wheel.py: selective mass scaling to DT, the
+#: drive K times faster over 1/K of the time (same path), settling, the real drive and
+#: ramp times (the objectives are measured after the ramp), damping of the motion relative
+#: to the hub while driving, the solver's default penalty.
+POLICY = dict(dt=5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, drive_damping=300.0,
+              real_drive_time={"maneuver": 0.5, "obstacle": 1.0})
+
 #: Table 6-4 of the thesis, solution MT (the stiffest in torsion): E_xx, E_yy, E_zz, G_xy,
 #: G_yz, G_zx (Pa), nu_xy, nu_yz, nu_zx, density (kg/m^3).
 CORE_MT = (1.13e6, 1.67e6, 0.61e6, 2.08e6, 1.14e6, 2.01e6, 0.13, 0.24, 0.08, 20.3)
@@ -154,7 +163,7 @@ STEEL_304 = (210e9, 0.33, 7804.0)
 
 def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=0.001, hub_mass=10.0,
                   settle_time=0.2, real_drive_time=0.5, real_ramp=0.1, compression=1.0, dt=None,
-                  penalty=None, damping=60.0, step_x=0.16, step_height=0.03, history_dt=None,
+                  penalty=None, damping=60.0, drive_damping=300.0, step_x=0.16, step_height=0.03, history_dt=None,
                   extra_output="", extra_control=""):
     """Deck text of one drive scenario on the wheel mesh in ``mesh_file``.
 
@@ -173,6 +182,9 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=
         Ground/obstacle contact penalty (Pa/m); None: the solver's default.
     damping : float
         Mass-proportional damping during settling (1/s).
+    drive_damping : float
+        Damping of the motion relative to the hub during the drive (1/s): it calms the
+        vibrations the start-up leaves without dragging the rolling, sliding wheel.
     extra_output, extra_control : str
         Text appended to the ``*OUTPUT`` and ``*CONTROL`` lines (", NAME=value" pairs).
     """
@@ -180,6 +192,7 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=
     k = float(compression)
     ground = f"*GROUND, Z=0.0, MU={case['mu']:.17g}" + (f", PENALTY={penalty:.17g}" if penalty else "")
     control = (f"*CONTROL, SETTLE_TIME={settle_time:.17g}, DRIVE_TIME={real_drive_time / k:.17g}, DAMPING={damping:.17g}"
+               f", DRIVE_DAMPING={drive_damping:.17g}"
                + (f", DT={dt:.17g}" if dt else "") + extra_control)
     total = settle_time + real_drive_time / k
     lines = [
