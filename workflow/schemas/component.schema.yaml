@@ -213,13 +213,18 @@ properties:
       drive_damping:
         type: number
         minimum: 0
-        description: Mass-proportional damping while driving (1/s).
-        default: 5.0
+        description: >
+          Damping of the motion relative to the hub while driving (1/s): it calms the
+          vibrations the start-up ramp leaves without dragging the rolling, sliding wheel
+          (the value of the solver's quasi-static check, tests/solver/test_quasi_static.py).
+        default: 300.0
       drive_ramp_fraction:
         type: number
         minimum: 0
         maximum: 1
-        description: Fraction of the drive time over which spin and velocity ramp up (-).
+        description: >
+          Fraction of the drive time over which spin and velocity ramp up smoothly (-);
+          the objectives are measured after the ramp.
         default: 0.2
       dt:
         type: number
