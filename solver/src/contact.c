@@ -87,6 +87,53 @@ static void addFace(const wsModel *m, wsContact *c, const int *node, int shellOn
     c->nface++;
 }
 
+typedef struct Side {
+    int a, b;   /* sorted node indices */
+    int face, side;
+} Side;
+
+static int cmpSide(const void *x, const void *y)
+{
+    const Side *p = x, *q = y;
+    if (p->a != q->a) return (p->a > q->a) - (p->a < q->a);
+    if (p->b != q->b) return (p->b > q->b) - (p->b < q->b);
+    return (p->face > q->face) - (p->face < q->face);
+}
+
+/* Neighbours across the two sides that run across the tread (p0-p1 and
+ * p3-p2): the faces the step edge passes on to. */
+static void linkFaces(wsContact *c)
+{
+    int n = c->nface;
+    c->faceNext = wsAlloc((size_t)(n > 0 ? 2 * n : 1), sizeof(int));
+    c->faceOn = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(unsigned char));
+    c->faceXi = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(double));
+    c->faceGap = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(double));
+    c->faceNormal = wsAlloc((size_t)(n > 0 ? 3 * n : 1), sizeof(double));
+    Side *sides = wsAlloc((size_t)(n > 0 ? 2 * n : 1), sizeof(Side));
+    for (int e = 0; e < n; ++e) {
+        const int *p = c->faceNode + 4 * e;
+        int pair[2][2] = {{p[0], p[1]}, {p[3], p[2]}};
+        for (int k = 0; k < 2; ++k) {
+            Side *s = &sides[2 * e + k];
+            s->a = pair[k][0] < pair[k][1] ? pair[k][0] : pair[k][1];
+            s->b = pair[k][0] < pair[k][1] ? pair[k][1] : pair[k][0];
+            s->face = e;
+            s->side = k;
+            c->faceNext[2 * e + k] = -1;
+        }
+    }
+    qsort(sides, (size_t)(2 * n), sizeof(Side), cmpSide);
+    for (int i = 0; i + 1 < 2 * n; ++i) {
+        const Side *s = &sides[i], *t = &sides[i + 1];
+        if (s->a == t->a && s->b == t->b && s->face != t->face) {
+            c->faceNext[2 * s->face + s->side] = t->face;
+            c->faceNext[2 * t->face + t->side] = s->face;
+        }
+    }
+    wsFree(sides);
+}
+
 wsStatus wsContact_Setup(wsModel *m)
 {
     wsContact *c = &m->contact;
@@ -224,6 +271,7 @@ wsStatus wsContact_Setup(wsModel *m)
     c->faceCn = wsAlloc((size_t)(c->nface > 0 ? c->nface : 1), sizeof(double));
     c->se = wsAlloc((size_t)(c->nface > 0 ? c->nface : 1) * 3, sizeof(double));
     for (int e = 0; e < c->nface; ++e) c->faceK[e] = p * quadArea(m, c->faceNode + 4 * e);
+    linkFaces(c);
     c->cn = wsAlloc((size_t)c->n, sizeof(double));
     c->fd = wsAlloc((size_t)c->n * 3, sizeof(double));
     c->ft = wsAlloc((size_t)c->n * 3, sizeof(double));
@@ -307,11 +355,22 @@ void wsContact_SetDamping(wsModel *m)
  * the front and top faces, not on the edge). A face that the edge is behind
  * is pushed back into the body, with the stiffness of its nodes together
  * (penalty times face area), the force shared by its four nodes at the line
- * where the edge crosses it; friction as for the nodes. */
+ * where the edge crosses it; friction as for the nodes.
+ *
+ * Near a node line where the tread bends round the edge, the edge lies within
+ * the ranges of both faces that meet there; each would press with its full
+ * stiffness, doubling the force (and creating the energy of a second spring)
+ * the step the edge enters the second range. So the faces that take the edge
+ * share it: weights growing from 0 at a face's sides, normalised over the face
+ * and its two neighbours along the circumference; and the stick (tangential
+ * slip) state passes with the edge from face to face. */
 static void edgeContact(wsModel *m, double dt, double *elastic, double *dSpring, double ftot[3])
 {
     wsContact *c = &m->contact;
     double ex = c->obsX, ez = c->groundZ + c->obsH;
+    unsigned char *was = c->faceOn;
+    /* pass 1: where the edge crosses each face (xi along its circumferential
+     * middle line, in the x-z plane: the edge runs along y) and how deep */
     for (int e = 0; e < c->nface; ++e) {
         const int *nd = c->faceNode + 4 * e;
         double q[4][3];
@@ -320,36 +379,50 @@ static void edgeContact(wsModel *m, double dt, double *elastic, double *dSpring,
             q[a][1] = m->y[nd[a]];
             q[a][2] = m->z[nd[a]];
         }
-        double m0[3], circ[3], acr[3];
+        double m0[3], circ[3], acr[3], *n = c->faceNormal + 3 * e;
         for (int k = 0; k < 3; ++k) {
             m0[k] = 0.5 * (q[0][k] + q[1][k]);
             circ[k] = 0.5 * (q[2][k] + q[3][k]) - m0[k];
             acr[k] = 0.5 * (q[1][k] - q[0][k] + q[2][k] - q[3][k]);
         }
-        /* where the edge crosses the face: along its circumferential middle
-         * line, in the x-z plane (the edge runs along y); half-open so that an
-         * edge on the line two faces share is taken by one of them */
         double cl2 = circ[0] * circ[0] + circ[2] * circ[2];
         double xi = cl2 > 0.0 ? ((ex - m0[0]) * circ[0] + (ez - m0[2]) * circ[2]) / cl2 : -1.0;
-        double *s = c->se + 3 * e;
-        if (!(xi >= 0.0 && xi < 1.0)) {
-            releaseSpring(c->faceK[e], s, dSpring);
-            continue;
-        }
-        double n[3], P[3];
+        c->faceXi[e] = xi;
+        c->faceGap[e] = 0.0;
+        if (!(xi >= 0.0 && xi <= 1.0)) continue;
         wsCross3(circ, acr, n);
         double nn = wsNorm3(n);
-        for (int k = 0; k < 3; ++k) {
-            n[k] *= c->faceSign[e] / (nn > 0.0 ? nn : 1.0);
-            P[k] = m0[k] + xi * circ[k];
-        }
-        /* penetration of the edge behind the face; a face farther than its own
-         * length from the edge is on another part of the body */
-        double g = (P[0] - ex) * n[0] + (P[2] - ez) * n[2];
-        if (!(g > 0.0 && g < sqrt(cl2)) || fabs(n[1]) > 0.7) {
+        for (int k = 0; k < 3; ++k) n[k] *= c->faceSign[e] / (nn > 0.0 ? nn : 1.0);
+        /* penetration of the edge behind the face; a face farther than its
+         * own length from the edge is on another part of the body */
+        double g = (m0[0] + xi * circ[0] - ex) * n[0] + (m0[2] + xi * circ[2] - ez) * n[2];
+        if (g > 0.0 && g < sqrt(cl2) && fabs(n[1]) <= 0.7) c->faceGap[e] = g;
+    }
+    /* pass 2: shares and forces */
+    for (int e = 0; e < c->nface; ++e) {
+        double *s = c->se + 3 * e, g = c->faceGap[e], xi = c->faceXi[e];
+        if (!(g > 0.0)) {
             releaseSpring(c->faceK[e], s, dSpring);
+            was[e] = 0;
             continue;
         }
+        double own = fmin(xi, 1.0 - xi) + 1e-3, sum = own;
+        for (int side = 0; side < 2; ++side) {
+            int nb = c->faceNext[2 * e + side];
+            if (nb >= 0 && c->faceGap[nb] > 0.0) sum += fmin(c->faceXi[nb], 1.0 - c->faceXi[nb]) + 1e-3;
+        }
+        double share = own / sum, k = share * c->faceK[e];
+        if (!was[e]) {
+            /* the edge arrives from a neighbour: the tread point it holds
+             * keeps its stick state */
+            int from = c->faceNext[2 * e + (xi < 0.5 ? 0 : 1)];
+            if (from >= 0 && was[from])
+                for (int j = 0; j < 3; ++j) s[j] = c->se[3 * from + j];
+            *dSpring += 0.5 * k * wsDot3(s, s);
+        }
+        was[e] = 1;
+        const int *nd = c->faceNode + 4 * e;
+        const double *n = c->faceNormal + 3 * e;
         double w[4] = {0.5 * (1.0 - xi), 0.5 * (1.0 - xi), 0.5 * xi, 0.5 * xi};
         double v[3] = {0, 0, 0};
         for (int a = 0; a < 4; ++a) {
@@ -360,19 +433,19 @@ static void edgeContact(wsModel *m, double dt, double *elastic, double *dSpring,
         /* the edge pushes the face into the body: along the inward normal */
         double in[3] = {-n[0], -n[1], -n[2]};
         double f[3], damped[3] = {0, 0, 0}, tang[3] = {0, 0, 0};
-        double fn = faceForce(c->faceK[e], c->faceCn[e], c->obsMu, in, g, v, s, dt, f, elastic, dSpring, damped, tang);
+        double fn = faceForce(k, share * c->faceCn[e], c->obsMu, in, g, v, s, dt, f, elastic, dSpring, damped, tang);
         for (int a = 0; a < 4; ++a) {
             int i = nd[a], qs = c->faceSlot[4 * e + a];
             m->fix[i] += w[a] * f[0];
             m->fiy[i] += w[a] * f[1];
             m->fiz[i] += w[a] * f[2];
             c->fn[qs] += w[a] * fn;
-            for (int k = 0; k < 3; ++k) {
-                c->fd[3 * qs + k] += w[a] * damped[k];
-                c->ft[3 * qs + k] += w[a] * tang[k];
+            for (int j = 0; j < 3; ++j) {
+                c->fd[3 * qs + j] += w[a] * damped[j];
+                c->ft[3 * qs + j] += w[a] * tang[j];
             }
         }
-        for (int k = 0; k < 3; ++k) ftot[k] += f[k];
+        for (int j = 0; j < 3; ++j) ftot[j] += f[j];
     }
 }
 

@@ -149,6 +149,36 @@ static void localDisplacement(const double x[24], const double Xr[24], const dou
     }
 }
 
+/* K u balances in moment about the reference shape only: on the deformed
+ * shape y = Xr + u its moment sum is sum_a u_a x f_a, of second order, and the
+ * element's forces would then work on its own rigid rotation (a strained wheel
+ * spun through its deformed patch gains energy: 7 % of its strain energy per
+ * 0.3 rad, measured). The forces of a rigid spin w, f_a -= w x y_a with
+ * J(y) w = sum_a y_a x f_a, J = sum_a (|y_a|^2 I - y_a y_a^T), remove that
+ * moment without changing the net force (sum_a y_a = 0): the projection of
+ * element-independent corotational formulations. */
+static void balanceMoment(const double Xr[24], const double u[24], double fl[24])
+{
+    double y[24], M[3] = {0, 0, 0}, J[9] = {0}, Ji[9], w[3];
+    for (int a = 0; a < 8; ++a) {
+        double *ya = y + 3 * a, c[3];
+        for (int k = 0; k < 3; ++k) ya[k] = Xr[3 * a + k] + u[3 * a + k];
+        wsCross3(ya, fl + 3 * a, c);
+        double yy = wsDot3(ya, ya);
+        for (int i = 0; i < 3; ++i) {
+            M[i] += c[i];
+            for (int j = 0; j < 3; ++j) J[3 * i + j] += (i == j ? yy : 0.0) - ya[i] * ya[j];
+        }
+    }
+    if (wsInv3(J, Ji) == 0.0) return;
+    wsMatVec3(Ji, M, w);
+    for (int a = 0; a < 8; ++a) {
+        double c[3];
+        wsCross3(w, y + 3 * a, c);
+        for (int k = 0; k < 3; ++k) fl[3 * a + k] -= c[k];
+    }
+}
+
 int wsHex8_Force(const double x[24], const double Xr[24], const double dN[24],
                  const float K[576], double f[24], double R[9], double *energy)
 {
@@ -172,6 +202,7 @@ int wsHex8_Force(const double x[24], const double Xr[24], const double dN[24],
     double e = 0.0;
     for (int r = 0; r < 24; ++r) e += fl[r] * u[r];
     *energy = 0.5 * e;
+    balanceMoment(Xr, u, fl);
     /* back to the current frame; the element pulls its nodes: -R K u */
     for (int a = 0; a < 8; ++a) {
         double g[3];

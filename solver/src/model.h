@@ -71,6 +71,9 @@ typedef struct wsContact {
     double *faceK;    /* penalty stiffness of the face (N/m) = p * area */
     double *faceCn;   /* normal damping coefficient (N s/m) */
     double *se;       /* stick springs (3 per face) of the step edge */
+    int *faceNext;    /* 2 per face: the face across side p0-p1, across side p2-p3 (-1: none) */
+    unsigned char *faceOn; /* the edge pressed on the face in the last step */
+    double *faceXi, *faceGap, *faceNormal; /* scratch of the edge pass: 1, 1, 3 per face */
     /* results of the last step */
     double areaInContact, elasticEnergy, frictionDissipated;
     double force[3];  /* total force of ground and step on the body (N) */

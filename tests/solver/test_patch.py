@@ -14,8 +14,11 @@ import pytest
 
 from wsharness import Mesh, box_grid, isotropic, node_table, orthotropic
 
-# Symmetric displacement gradient (small: 1e-4), all six strain components non-zero.
-GRAD = 1e-4 * np.array([[1.0, 0.4, -0.3], [0.4, -0.6, 0.2], [-0.3, 0.2, 0.8]])
+# Symmetric displacement gradient, all six strain components non-zero. Small: the element
+# balances its forces in moment on the deformed shape (second order in the gradient: for an
+# orthotropic stress not coaxial with the strain, about 0.05 |GRAD| relative), and the
+# linear patch test is about the first order; at 3e-6 the second stays below 1e-6.
+GRAD = 3e-6 * np.array([[1.0, 0.4, -0.3], [0.4, -0.6, 0.2], [-0.3, 0.2, 0.8]])
 
 
 def stiffness_orthotropic(e1, e2, e3, g12, g23, g31, nu12, nu23, nu31):
