@@ -154,32 +154,43 @@ static void localDisplacement(const double x[24], const double Xr[24], const dou
  * element's forces would then work on its own rigid rotation (a strained wheel
  * spun through its deformed patch gains energy: 7 % of its strain energy per
  * 0.3 rad, measured). The forces of a rigid spin w, f_a -= w x y_a with
- * J(y) w = sum_a y_a x f_a, J = sum_a (|y_a|^2 I - y_a y_a^T), remove that
- * moment without changing the net force (sum_a y_a = 0): the projection of
- * element-independent corotational formulations. */
-static void balanceMoment(const double Xr[24], const double u[24], double fl[24])
+ * J w = sum_a y_a x f_a, remove that moment without changing the net force
+ * (sum_a y_a = 0): the projection of element-independent corotational
+ * formulations. J is taken on the reference shape (precomputed): the moment
+ * left, (J(y) - J) w, is of third order. */
+void wsHex8_MomentInertiaInverse(const double Xr[24], double Jinv[9])
 {
-    double y[24], M[3] = {0, 0, 0}, J[9] = {0}, Ji[9], w[3];
+    double J[9] = {0};
     for (int a = 0; a < 8; ++a) {
-        double *ya = y + 3 * a, c[3];
-        for (int k = 0; k < 3; ++k) ya[k] = Xr[3 * a + k] + u[3 * a + k];
-        wsCross3(ya, fl + 3 * a, c);
+        const double *ya = Xr + 3 * a;
         double yy = wsDot3(ya, ya);
-        for (int i = 0; i < 3; ++i) {
-            M[i] += c[i];
+        for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j) J[3 * i + j] += (i == j ? yy : 0.0) - ya[i] * ya[j];
-        }
     }
-    if (wsInv3(J, Ji) == 0.0) return;
-    wsMatVec3(Ji, M, w);
+    if (wsInv3(J, Jinv) == 0.0) memset(Jinv, 0, 9 * sizeof(double));
+}
+
+static void balanceMoment(const double Xr[24], const double Jinv[9], const double u[24], double fl[24])
+{
+    double y[24], M[3] = {0, 0, 0}, w[3];
     for (int a = 0; a < 8; ++a) {
-        double c[3];
-        wsCross3(w, y + 3 * a, c);
-        for (int k = 0; k < 3; ++k) fl[3 * a + k] -= c[k];
+        double *ya = y + 3 * a;
+        const double *fa = fl + 3 * a;
+        for (int k = 0; k < 3; ++k) ya[k] = Xr[3 * a + k] + u[3 * a + k];
+        M[0] += ya[1] * fa[2] - ya[2] * fa[1];
+        M[1] += ya[2] * fa[0] - ya[0] * fa[2];
+        M[2] += ya[0] * fa[1] - ya[1] * fa[0];
+    }
+    wsMatVec3(Jinv, M, w);
+    for (int a = 0; a < 8; ++a) {
+        const double *ya = y + 3 * a;
+        fl[3 * a] -= w[1] * ya[2] - w[2] * ya[1];
+        fl[3 * a + 1] -= w[2] * ya[0] - w[0] * ya[2];
+        fl[3 * a + 2] -= w[0] * ya[1] - w[1] * ya[0];
     }
 }
 
-int wsHex8_Force(const double x[24], const double Xr[24], const double dN[24],
+int wsHex8_Force(const double x[24], const double Xr[24], const double Jinv[9], const double dN[24],
                  const float K[576], double f[24], double R[9], double *energy)
 {
     /* F = sum_a x_a (dN_a/dX)^T at the centre; R from F = R U */
@@ -202,7 +213,7 @@ int wsHex8_Force(const double x[24], const double Xr[24], const double dN[24],
     double e = 0.0;
     for (int r = 0; r < 24; ++r) e += fl[r] * u[r];
     *energy = 0.5 * e;
-    balanceMoment(Xr, u, fl);
+    balanceMoment(Xr, Jinv, u, fl);
     /* back to the current frame; the element pulls its nodes: -R K u */
     for (int a = 0; a < 8; ++a) {
         double g[3];

@@ -139,7 +139,7 @@ wsStatus wsModel_InternalForces(wsModel *m, wsWork *w)
     int bad = -1, badType = 0;
     double ie = 0.0;
     for (int h = 0; h < m->nhex; ++h) {
-        if (wsHex8_Force(w->hexX + 24 * h, m->hexXr + 24 * h, m->hexDn + 24 * h, m->hexK + 576 * h,
+        if (wsHex8_Force(w->hexX + 24 * h, m->hexXr + 24 * h, m->hexJinv + 9 * h, m->hexDn + 24 * h, m->hexK + 576 * h,
                          w->hexF + 24 * h, m->hexR + 9 * h, &m->hexEnergy[h]) && bad < 0) {
             bad = h;
             badType = 0;

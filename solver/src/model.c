@@ -443,6 +443,7 @@ static wsStatus setupHexes(wsModel *m, const wsSection *sec, const int *secOf)
     m->hexMat = wsAlloc((size_t)n, sizeof(int));
     m->hexK = wsAlloc((size_t)n * 576, sizeof(float));
     m->hexXr = wsAlloc((size_t)n * 24, sizeof(double));
+    m->hexJinv = wsAlloc((size_t)n * 9, sizeof(double));
     m->hexDn = wsAlloc((size_t)n * 24, sizeof(double));
     m->hexAxes = wsAlloc((size_t)n * 9, sizeof(double));
     m->hexR = wsAlloc((size_t)n * 9, sizeof(double));
@@ -468,6 +469,7 @@ static wsStatus setupHexes(wsModel *m, const wsSection *sec, const int *secOf)
         }
         for (int a = 0; a < 8; ++a)
             for (int k = 0; k < 3; ++k) m->hexXr[24 * h + 3 * a + k] = X[3 * a + k] - xc[k];
+        wsHex8_MomentInertiaInverse(m->hexXr + 24 * h, m->hexJinv + 9 * h);
         double *A = m->hexAxes + 9 * h;
         memset(A, 0, 9 * sizeof(double));
         if (!s->cylindrical) {

@@ -115,6 +115,7 @@ struct wsModel {
     int *hexMat;
     float *hexK; /* 24x24 per element, single precision halves the memory traffic */
     double *hexXr, *hexDn, *hexAxes, *hexR;
+    double *hexJinv;  /* 9 per hex: inverse geometric inertia of the reference shape (hex8.c) */
     double *hexMass, *hexLam, *hexScale, *hexEnergy, *hexLen;
 
     /* shells */

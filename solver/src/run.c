@@ -48,7 +48,7 @@ void wsDestroyModel(wsModel *m)
                  m->fix, m->fiy, m->fiz, m->rx, m->ry, m->rz, m->mass, m->massPhys, m->active, m->fixMask,
                  m->hubNode, m->hasRot, m->qw, m->qx, m->qy, m->qz, m->wx, m->wy, m->wz, m->mx, m->my, m->mz,
                  m->mix, m->miy, m->miz, m->jrot, m->jrotPhys, m->hexElem, m->hexNode, m->hexMat, m->hexK,
-                 m->hexXr, m->hexDn, m->hexAxes, m->hexR, m->hexMass, m->hexLam, m->hexScale, m->hexEnergy,
+                 m->hexXr, m->hexJinv, m->hexDn, m->hexAxes, m->hexR, m->hexMass, m->hexLam, m->hexScale, m->hexEnergy,
                  m->hexLen, m->shElem, m->shNode, m->shMat, m->shK, m->shXl, m->shE0, m->shThick, m->shArea,
                  m->shMass, m->shLam, m->shScale, m->shEnergy, m->shLen, m->bmElem, m->bmNode, m->bmMat,
                  m->bmK, m->bmE0, m->bmL0, m->bmArea, m->bmMass, m->bmLam, m->bmScale, m->bmEnergy, m->bc,
