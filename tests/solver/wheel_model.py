@@ -151,7 +151,7 @@ SCENARIOS = {
 #: ramp times (the objectives are measured after the ramp), damping of the motion relative
 #: to the hub while driving, the solver's default penalty.
 POLICY = dict(dt=5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, drive_damping=300.0,
-              real_drive_time={"maneuver": 0.5, "obstacle": 1.0})
+              real_drive_time={"maneuver": 0.5, "obstacle": 0.9})
 
 #: Table 6-4 of the thesis, solution MT (the stiffest in torsion): E_xx, E_yy, E_zz, G_xy,
 #: G_yz, G_zx (Pa), nu_xy, nu_yz, nu_zx, density (kg/m^3).
