@@ -150,7 +150,7 @@ SCENARIOS = {
 #: drive K times faster over 1/K of the time (same path), settling, the real drive and
 #: ramp times (the objectives are measured after the ramp), damping of the motion relative
 #: to the hub while driving, the solver's default penalty.
-POLICY = dict(dt=5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, drive_damping=300.0,
+POLICY = dict(dt=5.5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, drive_damping=300.0,
               real_drive_time={"maneuver": 0.5, "obstacle": 0.9})
 
 #: Table 6-4 of the thesis, solution MT (the stiffest in torsion): E_xx, E_yy, E_zz, G_xy,
