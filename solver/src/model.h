@@ -157,6 +157,7 @@ struct wsModel {
     double t;
     /* energies */
     double ke, ie, ce, fricE, dampE, contactDampE, work, workAbs, e0, energyRef, energyError, energyFloor;
+    double energyErrorPeak;    /* largest |balance - initial| over the run (J) */
     double pendingWork, pendingDamp, pendingAbs; /* first half step, booked after row 0 */
     /* objectives over the drive phase */
     double maxLat, maxTors, sumArea2, sumTorque, sumFx, sumFy;

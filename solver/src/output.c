@@ -298,6 +298,7 @@ wsStatus wsOutput_Close(wsOutputFiles *o, const wsModel *m, int failed, double w
     jnum(f, "mean_hub_fy", m->sumFy / half, 0);
     jnum(f, "final_hub_z", m->hub.present ? m->hubPosN[2] : 0.0, 0);
     jnum(f, "energy_error", m->energyError, 0);
+    jnum(f, "energy_error_max", m->energyRef > 0.0 ? m->energyErrorPeak / m->energyRef : 0.0, 0);
     jnum(f, "ke_ie_ratio", m->ie > 0.0 ? m->ke / m->ie : 0.0, 0);
     fprintf(f, "  \"n_elements\": %d,\n  \"n_nodes\": %d,\n", m->mesh.ne, m->nn);
     jnum(f, "penalty", m->contact.penalty, 0);

@@ -116,6 +116,7 @@ static int checkEnergy(wsModel *m, long n)
     if (n == 0) m->e0 = total;
     m->energyRef = fmax(m->energyRef, fmax(fmax(m->ke, m->ie), fmax(fabs(m->work), m->dampE + m->fricE + m->contactDampE)));
     m->energyError = m->energyRef > 0.0 ? fabs(total - m->e0) / m->energyRef : 0.0;
+    m->energyErrorPeak = fmax(m->energyErrorPeak, fabs(total - m->e0));
     /* runaway: the error is large even against all the energy that flowed in
      * and out through loads and supports (start-up transients of a stiff
      * model exchange much more energy than they keep) */

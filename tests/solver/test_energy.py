@@ -30,6 +30,33 @@ DEFAULT_PENALTY_LEAK = pytest.mark.xfail(
 ])
 @pytest.mark.parametrize("mu, vx", [(0.0, 0.0), (0.3, 0.5)], ids=["normal", "oblique-friction"])
 def test_impact_conserves_energy(case, mu, vx, penalty):
+    run, h, ke0 = _impact(case, mu, vx, penalty)
+    total = h["kinetic_energy"] + h["internal_energy"] + h["contact_energy"] + h["friction_energy"] + run.damping_energy(h) - h["external_work"]
+    error = np.abs(total - ke0).max() / ke0
+    assert error < 0.01, f"energy balance off by {error:.3%} of the initial kinetic energy"
+    assert run.summary()["energy_error"] < 0.01
+    # The block did hit the ground and bounce: contact happened and it moves up at the end.
+    assert h["contact_area"].max() > 0
+    assert h["contact_area"].iloc[-1] == 0
+    assert h["contact_energy"].max() > 0.1 * ke0 or h["internal_energy"].max() > 0.1 * ke0
+    if mu > 0:
+        assert h["friction_energy"].iloc[-1] > 0
+
+
+def test_energy_error_max_is_the_peak(case):
+    """summary.json's energy_error_max: the largest balance error of any step relative to the
+    run's energy scale; at least the largest at the history rows (a subset of the steps),
+    at least the final energy_error. The default-penalty impact peaks at contact onset."""
+    run, h, ke0 = _impact(case, 0.0, 0.0, None)
+    summary = run.summary()
+    total = h["kinetic_energy"] + h["internal_energy"] + h["contact_energy"] + h["friction_energy"] + run.damping_energy(h) - h["external_work"]
+    at_rows = np.abs(total - total.iloc[0]).max() / ke0
+    assert summary["energy_error_max"] >= at_rows * (1 - 1e-6)  # summary.json has 12 digits
+    assert summary["energy_error_max"] >= summary["energy_error"]
+    assert summary["energy_error_max"] > 2 * summary["energy_error"], "the onset peak is larger than the final error"
+
+
+def _impact(case, mu, vx, penalty):
     e, nu, rho = 1.0e6, 0.3, 500.0
     vz = -1.0
     gap = 0.002
@@ -50,16 +77,7 @@ def test_impact_conserves_energy(case, mu, vx, penalty):
     h = run.history()
     ke0 = 0.5 * rho * 0.1 * 0.1 * 0.05 * (vx**2 + vz**2)
     assert h["kinetic_energy"].iloc[0] == pytest.approx(ke0, rel=1e-9)
-    total = h["kinetic_energy"] + h["internal_energy"] + h["contact_energy"] + h["friction_energy"] + run.damping_energy(h) - h["external_work"]
-    error = np.abs(total - ke0).max() / ke0
-    assert error < 0.01, f"energy balance off by {error:.3%} of the initial kinetic energy"
-    assert run.summary()["energy_error"] < 0.01
-    # The block did hit the ground and bounce: contact happened and it moves up at the end.
-    assert h["contact_area"].max() > 0
-    assert h["contact_area"].iloc[-1] == 0
-    assert h["contact_energy"].max() > 0.1 * ke0 or h["internal_energy"].max() > 0.1 * ke0
-    if mu > 0:
-        assert h["friction_energy"].iloc[-1] > 0
+    return run, h, ke0
 
 
 # --------------------------------------------------------------------------- energy of a turning, strained wheel

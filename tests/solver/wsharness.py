@@ -35,7 +35,7 @@ HISTORY_COLUMNS = [
 SUMMARY_KEYS = [
     "status", "reason", "version", "steps", "wall_time_s", "dt_stable", "dt_used", "added_mass",
     "added_mass_ratio", "max_lateral_deflection", "rms_contact_area", "max_torsional_deflection",
-    "energy_error", "ke_ie_ratio", "n_elements", "n_nodes",
+    "energy_error", "energy_error_max", "ke_ie_ratio", "n_elements", "n_nodes", "objective_start", "mass_solver",
 ]
 
 
