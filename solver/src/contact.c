@@ -107,6 +107,7 @@ static void linkFaces(wsContact *c)
     int n = c->nface;
     c->faceNext = wsAlloc((size_t)(n > 0 ? 2 * n : 1), sizeof(int));
     c->faceOn = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(unsigned char));
+    c->faceShare = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(double));
     c->faceXi = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(double));
     c->faceGap = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(double));
     c->faceNormal = wsAlloc((size_t)(n > 0 ? 3 * n : 1), sizeof(double));
@@ -402,8 +403,9 @@ static void edgeContact(wsModel *m, double dt, double *elastic, double *dSpring,
     for (int e = 0; e < c->nface; ++e) {
         double *s = c->se + 3 * e, g = c->faceGap[e], xi = c->faceXi[e];
         if (!(g > 0.0)) {
-            releaseSpring(c->faceK[e], s, dSpring);
+            releaseSpring(c->faceShare[e] * c->faceK[e], s, dSpring);
             was[e] = 0;
+            c->faceShare[e] = 0.0;
             continue;
         }
         double own = fmin(xi, 1.0 - xi) + 1e-3, sum = own;
@@ -418,9 +420,11 @@ static void edgeContact(wsModel *m, double dt, double *elastic, double *dSpring,
             int from = c->faceNext[2 * e + (xi < 0.5 ? 0 : 1)];
             if (from >= 0 && was[from])
                 for (int j = 0; j < 3; ++j) s[j] = c->se[3 * from + j];
-            *dSpring += 0.5 * k * wsDot3(s, s);
         }
+        /* the spring's stored energy follows the face's share */
+        *dSpring += 0.5 * (share - c->faceShare[e]) * c->faceK[e] * wsDot3(s, s);
         was[e] = 1;
+        c->faceShare[e] = share;
         const int *nd = c->faceNode + 4 * e;
         const double *n = c->faceNormal + 3 * e;
         double w[4] = {0.5 * (1.0 - xi), 0.5 * (1.0 - xi), 0.5 * xi, 0.5 * xi};

@@ -73,6 +73,7 @@ typedef struct wsContact {
     double *se;       /* stick springs (3 per face) of the step edge */
     int *faceNext;    /* 2 per face: the face across side p0-p1, across side p2-p3 (-1: none) */
     unsigned char *faceOn; /* the edge pressed on the face in the last step */
+    double *faceShare; /* its share of the edge in that step (its stick spring holds share * k s^2 / 2) */
     double *faceXi, *faceGap, *faceNormal; /* scratch of the edge pass: 1, 1, 3 per face */
     /* results of the last step */
     double areaInContact, elasticEnergy, frictionDissipated;
