@@ -83,26 +83,16 @@ def _impact(case, mu, vx, penalty):
 # --------------------------------------------------------------------------- energy of a turning, strained wheel
 
 def _wheel_drive(case, name, omega, vx, mu, obstacle):
-    import re
-
+    """The policy's drive of the coarse wheel at real rates omega, vx (compressed as usual)."""
     from wheel_model import POLICY, scenario_deck, wheel_mesh
 
     wheel = wheel_mesh(n_radial=2, n_circ=48, n_axial=4)
-    deck = scenario_deck("obstacle", mesh_file="mesh.inp", dt=POLICY["dt"], compression=POLICY["compression"],
-                         settle_time=POLICY["settle_time"], real_ramp=POLICY["real_ramp"],
-                         drive_damping=POLICY["drive_damping"], real_drive_time=1.0)
-    lines = []
-    for line in deck.splitlines():
-        if line.startswith("*INCLUDE"):
-            continue
-        if line.startswith("*OBSTACLE") and not obstacle:
-            continue
-        if line.startswith("*HUB"):
-            line = re.sub(r"OMEGA=[^,]*", f"OMEGA={omega:.17g}", re.sub(r"VX=[^,]*", f"VX={vx:.17g}", line))
-        if line.startswith("*GROUND"):
-            line = re.sub(r"MU=[^,]*", f"MU={mu:.17g}", line)
-        lines.append(line)
-    return case(wheel.mesh, "\n".join(lines) + "\n", name=name, timeout=300).summary()
+    deck = scenario_deck("obstacle" if obstacle else "maneuver", mesh_file="mesh.inp", dt=POLICY["dt"],
+                         compression=POLICY["compression"], settle_time=POLICY["settle_time"],
+                         real_ramp=POLICY["real_ramp"], drive_damping=POLICY["drive_damping"],
+                         real_drive_time=1.0, motion=dict(omega=omega, vx=vx, vy=0.0, mu=mu))
+    body = "\n".join(line for line in deck.splitlines() if not line.startswith("*INCLUDE")) + "\n"
+    return case(wheel.mesh, body, name=name, timeout=300).summary()
 
 
 def test_spinning_strained_wheel_conserves_energy(case):
@@ -110,7 +100,7 @@ def test_spinning_strained_wheel_conserves_energy(case):
     through the deformed patch. Element forces that do not balance in moment on the
     deformed shape work on that rotation (energy error 3 % for 0.29 rad, measured before
     the elements balanced their moments); balanced, the energy error stays at 1e-4."""
-    summary = _wheel_drive(case, "spin", omega=4 * 0.29, vx=0.0, mu=0.0, obstacle=False)
+    summary = _wheel_drive(case, "spin", omega=0.29, vx=0.0, mu=0.0, obstacle=False)
     assert summary["energy_error"] < 2e-3
 
 
@@ -118,5 +108,5 @@ def test_wheel_rolling_over_step_conserves_energy(case):
     """The thesis obstacle drive (Table 6-1, compressed 4 times) on a coarse wheel: rolling
     with 12 % skid, then over the step's edge, which passes from tread face to tread face
     (energy error 5.4 % when the edge was counted by both faces at a node line)."""
-    summary = _wheel_drive(case, "step", omega=4 * 0.29, vx=4 * 0.1, mu=0.3, obstacle=True)
+    summary = _wheel_drive(case, "step", omega=0.29, vx=0.1, mu=0.3, obstacle=True)
     assert summary["energy_error"] < 1e-2

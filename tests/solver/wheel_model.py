@@ -164,6 +164,7 @@ STEEL_304 = (210e9, 0.33, 7804.0)
 def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=0.001, hub_mass=10.0,
                   settle_time=0.2, real_drive_time=0.5, real_ramp=0.1, compression=1.0, dt=None,
                   penalty=None, damping=60.0, drive_damping=300.0, step_x=0.16, step_height=0.03, history_dt=None,
+                  motion=None,
                   extra_output="", extra_control=""):
     """Deck text of one drive scenario on the wheel mesh in ``mesh_file``.
 
@@ -185,10 +186,13 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=
     drive_damping : float
         Damping of the motion relative to the hub during the drive (1/s): it calms the
         vibrations the start-up leaves without dragging the rolling, sliding wheel.
+    motion : dict or None
+        Replacements for the Table 6-1 values of the scenario (keys of ``SCENARIOS``: load,
+        omega, vx, vy, mu; real, uncompressed rates).
     extra_output, extra_control : str
         Text appended to the ``*OUTPUT`` and ``*CONTROL`` lines (", NAME=value" pairs).
     """
-    case = SCENARIOS[scenario]
+    case = {**SCENARIOS[scenario], **(motion or {})}
     k = float(compression)
     ground = f"*GROUND, Z=0.0, MU={case['mu']:.17g}" + (f", PENALTY={penalty:.17g}" if penalty else "")
     control = (f"*CONTROL, SETTLE_TIME={settle_time:.17g}, DRIVE_TIME={real_drive_time / k:.17g}, DAMPING={damping:.17g}"
