@@ -3,7 +3,7 @@
 #   make sanitize   -> build/wheelsim-asan (AddressSanitizer + UBSan)
 #   make OPENMP=1   -> OpenMP (off by default)
 CC ?= cc
-CFLAGS ?= -O2
+CFLAGS ?= -O3
 WARN := -std=c11 -Wall -Wextra -pedantic -Wmissing-prototypes -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
 ifeq ($(OPENMP),1)
 CFLAGS += -fopenmp
