@@ -46,22 +46,28 @@ def parse_args(argv=None):
     parser.add_argument("--n-radial", type=int, default=2)
     parser.add_argument("--n-circ", type=int, default=86)
     parser.add_argument("--n-axial", type=int, default=10)
-    # defaults: the policy whose quasi-static validity tests/solver/test_quasi_static.py checks
-    parser.add_argument("--dt", type=float, default=POLICY["dt"], help="mass-scaling target step (s)")
-    parser.add_argument("--compression", type=float, default=POLICY["compression"], help="drive-time compression factor")
-    parser.add_argument("--settle-time", type=float, default=POLICY["settle_time"], help="settling time (s)")
-    parser.add_argument("--ramp", type=float, default=POLICY["real_ramp"], help="uncompressed hub ramp (s)")
-    parser.add_argument("--drive-damping", type=float, default=POLICY["drive_damping"],
-                        help="damping relative to the hub while driving (1/s)")
-    parser.add_argument("--maneuver-time", type=float, default=POLICY["real_drive_time"]["maneuver"],
-                        help="uncompressed maneuver drive time (s)")
-    parser.add_argument("--obstacle-time", type=float, default=POLICY["real_drive_time"]["obstacle"],
-                        help="uncompressed obstacle drive time (s)")
+    # unset: each scenario's policy, whose quasi-static validity tests/solver/test_quasi_static.py
+    # checks; set: the same value for both scenarios
+    parser.add_argument("--dt", type=float, help="mass-scaling target step (s)")
+    parser.add_argument("--compression", type=float, help="drive-time compression factor")
+    parser.add_argument("--settle-time", type=float, help="settling time (s)")
+    parser.add_argument("--ramp", type=float, dest="real_ramp", help="uncompressed hub ramp (s)")
+    parser.add_argument("--drive-damping", type=float, help="damping relative to the hub while driving (1/s)")
+    parser.add_argument("--maneuver-time", type=float, help="uncompressed maneuver drive time (s)")
+    parser.add_argument("--obstacle-time", type=float, help="uncompressed obstacle drive time (s)")
     parser.add_argument("--mass-scaling", choices=["SELECTIVE", "CONVENTIONAL"], default=None,
                         help="MASS_SCALING of *CONTROL (default: the solver's)")
     parser.add_argument("--json", type=Path, help="also write the results here")
     parser.add_argument("--keep", type=Path, help="keep decks and outputs in this folder")
     return parser.parse_args(argv)
+
+
+def scenario_policy(args, scenario):
+    """The scenario's quasi-static policy with the options given on the command line."""
+    given = {"dt": args.dt, "compression": args.compression, "settle_time": args.settle_time,
+             "real_ramp": args.real_ramp, "drive_damping": args.drive_damping,
+             "real_drive_time": getattr(args, f"{scenario}_time")}
+    return {**POLICY[scenario], **{k: v for k, v in given.items() if v is not None}}
 
 
 def run_once(binary, deck, outdir):
@@ -87,15 +93,15 @@ def main(argv=None):
     version = subprocess.run([str(binary), "--version"], capture_output=True, text=True).stdout.strip()
     wheel = wheel_mesh(n_radial=args.n_radial, n_circ=args.n_circ, n_axial=args.n_axial)
     meshio.write(workdir / "wheel.inp", wheel.mesh, file_format="abaqus")
-    print(f"{version}; wheel {wheel.n_hex} hexahedra + {wheel.n_shell} shells; DT {args.dt:g} s, "
-          f"compression {args.compression:g}, settle {args.settle_time:g} s, ramp {args.ramp:g} s, "
-          f"drive damping {args.drive_damping:g} 1/s; {args.repeat} runs per scenario")
+    print(f"{version}; wheel {wheel.n_hex} hexahedra + {wheel.n_shell} shells; {args.repeat} runs per scenario")
     results = {}
-    for scenario, real_time in (("maneuver", args.maneuver_time), ("obstacle", args.obstacle_time)):
+    for scenario in ("maneuver", "obstacle"):
+        policy = scenario_policy(args, scenario)
+        print(f"{scenario:9s} DT {policy['dt']:g} s, compression {policy['compression']:g}, settle "
+              f"{policy['settle_time']:g} s, ramp {policy['real_ramp']:g} s, drive {policy['real_drive_time']:g} s "
+              f"(real), drive damping {policy['drive_damping']:g} 1/s")
         deck = workdir / f"{scenario}.deck"
-        deck.write_text(scenario_deck(scenario, settle_time=args.settle_time, real_drive_time=real_time,
-                                      compression=args.compression, dt=args.dt, real_ramp=args.ramp,
-                                      drive_damping=args.drive_damping,
+        deck.write_text(scenario_deck(scenario, **policy,
                                       extra_control=f", MASS_SCALING={args.mass_scaling}" if args.mass_scaling else ""))
         walls, summaries = [], []
         for k in range(args.repeat):
@@ -115,7 +121,7 @@ def main(argv=None):
             wall_time_s=walls, median_wall_time_s=wall, steps=last["steps"], n_elements=last["n_elements"],
             element_updates_per_s=per_second, us_per_element_step=us, profile=profile,
             us_per_element_step_elements_only=(1e6 * kernel / element_steps) if kernel else None,
-            dt_stable=last["dt_stable"], dt_used=last["dt_used"], added_mass_ratio=last["added_mass_ratio"],
+            policy=policy, dt_stable=last["dt_stable"], dt_used=last["dt_used"], added_mass_ratio=last["added_mass_ratio"],
             max_lateral_deflection=last["max_lateral_deflection"], rms_contact_area=last["rms_contact_area"],
             max_torsional_deflection=last["max_torsional_deflection"], energy_error=last["energy_error"],
         )

@@ -87,10 +87,9 @@ def _wheel_drive(case, name, omega, vx, mu, obstacle):
     from wheel_model import POLICY, scenario_deck, wheel_mesh
 
     wheel = wheel_mesh(n_radial=2, n_circ=48, n_axial=4)
-    deck = scenario_deck("obstacle" if obstacle else "maneuver", mesh_file="mesh.inp", dt=POLICY["dt"],
-                         compression=POLICY["compression"], settle_time=POLICY["settle_time"],
-                         real_ramp=POLICY["real_ramp"], drive_damping=POLICY["drive_damping"],
-                         real_drive_time=1.0, motion=dict(omega=omega, vx=vx, vy=0.0, mu=mu))
+    scenario = "obstacle" if obstacle else "maneuver"
+    deck = scenario_deck(scenario, mesh_file="mesh.inp", **{**POLICY[scenario], "real_drive_time": 1.0},
+                         motion=dict(omega=omega, vx=vx, vy=0.0, mu=mu))
     body = "\n".join(line for line in deck.splitlines() if not line.startswith("*INCLUDE")) + "\n"
     return case(wheel.mesh, body, name=name, timeout=300).summary()
 
@@ -105,7 +104,7 @@ def test_spinning_strained_wheel_conserves_energy(case):
 
 
 def test_wheel_rolling_over_step_conserves_energy(case):
-    """The thesis obstacle drive (Table 6-1, compressed 4 times) on a coarse wheel: rolling
+    """The thesis obstacle drive (Table 6-1, compressed as the policy says) on a coarse wheel: rolling
     with 12 % skid, then over the step's edge, which passes from tread face to tread face
     (energy error 5.4 % when the edge was counted by both faces at a node line)."""
     summary = _wheel_drive(case, "step", omega=0.29, vx=0.1, mu=0.3, obstacle=True)

@@ -4,8 +4,8 @@ The campaign runs each drive scenario with mass scaling, a compressed drive time
 penalty contact. Those are numerical devices: the objectives they feed (thesis eq 6.1: the
 maneuver's max lateral deflection, the obstacle run's RMS contact area and max torsional
 deflection) describe a slow (quasi-static) drive and must not depend on them. Each device
-is perturbed on its own from the policy (``wheel_model.POLICY``, the one the benchmark
-times): halving the added mass (the target step DT divided by sqrt 2, mass scaling adding
+is perturbed on its own from the scenario's policy (``wheel_model.POLICY``, the one the
+benchmark times): halving the added mass (the target step DT divided by sqrt 2, mass scaling adding
 rho (DT / dt_e)^2 per element), halving the drive-time compression (half the speeds, twice
 the time, same path), doubling the contact penalty. Each objective must change by less
 than 5 %.
@@ -41,14 +41,12 @@ def _sensitivity(wheelsim, folder, size, scenario):
     folder.mkdir(parents=True, exist_ok=True)
     wheel = wheel_mesh(**MESHES[size])
     wheel.mesh.write(folder / "wheel.inp", file_format="abaqus")
-    dt, k = POLICY["dt"], POLICY["compression"]
+    policy = POLICY[scenario]
+    dt, k = policy["dt"], policy["compression"]
 
     def run(name, dt, compression, penalty=None):
         deck = folder / f"{name}.deck"
-        deck.write_text(scenario_deck(scenario, dt=dt, compression=compression, penalty=penalty,
-                                      settle_time=POLICY["settle_time"], real_ramp=POLICY["real_ramp"],
-                                      drive_damping=POLICY["drive_damping"],
-                                      real_drive_time=POLICY["real_drive_time"][scenario]))
+        deck.write_text(scenario_deck(scenario, **{**policy, "dt": dt, "compression": compression}, penalty=penalty))
         return run_ok(wheelsim, deck, outdir=folder / name, timeout=1800).summary()
 
     base = run("baseline", dt, k)

@@ -144,14 +144,22 @@ SCENARIOS = {
     "obstacle": dict(load=490.5, omega=0.29, vx=0.1, vy=0.0, mu=0.3),
 }
 
-#: The numerical devices of a drive run on the thesis-size wheel, checked by
+#: The numerical devices of a drive run on the thesis-size wheel, per scenario, checked by
 #: test_quasi_static.py (halving the added mass or the compression, or doubling the
 #: penalty) and timed by solver/bench/bench_wheel.py: selective mass scaling to DT, the
 #: drive K times faster over 1/K of the time (same path), settling, the real drive and
 #: ramp times (the objectives are measured after the ramp), damping of the motion relative
-#: to the hub while driving, the solver's default penalty.
-POLICY = dict(dt=5.5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, drive_damping=300.0,
-              real_drive_time={"maneuver": 0.5, "obstacle": 0.9})
+#: to the hub while driving, the solver's default penalty. Keys are scenario_deck's.
+#: The obstacle drive is compressed less and damped less than the maneuver: the tread
+#: catches on the step edge for about 6 mm of travel, a few periods of the wheel's lowest
+#: vibration (about 57 Hz) at compression 1, so faster drives or a stronger drag on the
+#: deformation rates raise its maximum torsion (+70 % at compression 4 and 300 1/s).
+POLICY = {
+    "maneuver": dict(dt=5.5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, drive_damping=300.0,
+                     real_drive_time=0.5),
+    "obstacle": dict(dt=6.5e-5, compression=2.0, settle_time=0.1, real_ramp=0.1, drive_damping=75.0,
+                     real_drive_time=0.8),
+}
 
 #: Table 6-4 of the thesis, solution MT (the stiffest in torsion): E_xx, E_yy, E_zz, G_xy,
 #: G_yz, G_zx (Pa), nu_xy, nu_yz, nu_zx, density (kg/m^3).
