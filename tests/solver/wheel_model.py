@@ -153,7 +153,8 @@ SCENARIOS = {
 #: The obstacle drive is compressed less and damped less than the maneuver: the tread
 #: catches on the step edge for about 6 mm of travel, a few periods of the wheel's lowest
 #: vibration (about 57 Hz) at compression 1, so faster drives or a stronger drag on the
-#: deformation rates raise its maximum torsion (+70 % at compression 4 and 300 1/s).
+#: deformation rates raise its maximum torsion (+65 % at compression 4 and 300 1/s over
+#: compression 1 and 100 1/s).
 POLICY = {
     "maneuver": dict(dt=5.5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, drive_damping=300.0,
                      real_drive_time=0.5),
