@@ -107,10 +107,8 @@ static void linkFaces(wsContact *c)
     int n = c->nface;
     c->faceNext = wsAlloc((size_t)(n > 0 ? 2 * n : 1), sizeof(int));
     c->faceOn = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(unsigned char));
-    c->faceShare = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(double));
     c->faceXi = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(double));
     c->faceGap = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(double));
-    c->faceNormal = wsAlloc((size_t)(n > 0 ? 3 * n : 1), sizeof(double));
     Side *sides = wsAlloc((size_t)(n > 0 ? 2 * n : 1), sizeof(Side));
     for (int e = 0; e < n; ++e) {
         const int *p = c->faceNode + 4 * e;
@@ -350,106 +348,198 @@ void wsContact_SetDamping(wsModel *m)
     }
 }
 
-/* The step's edge (the line x = x0, z = Z + h along y) against the contact
- * faces. Node-to-surface contact alone lets the sharp edge slip between two
- * tread nodes and hang inside the tread (the nodes either side then push on
- * the front and top faces, not on the edge). A face that the edge is behind
- * is pushed back into the body, with the stiffness of its nodes together
- * (penalty times face area), the force shared by its four nodes at the line
- * where the edge crosses it; friction as for the nodes.
- *
- * Near a node line where the tread bends round the edge, the edge lies within
- * the ranges of both faces that meet there; each would press with its full
- * stiffness, doubling the force (and creating the energy of a second spring)
- * the step the edge enters the second range. So the faces that take the edge
- * share it: weights growing from 0 at a face's sides, normalised over the face
- * and its two neighbours along the circumference; and the stick (tangential
- * slip) state passes with the edge from face to face. */
+/* Side k of contact face e: k = 0 the nodes p0 p1, k = 1 the nodes p3 p2. */
+static void sideNodes(const wsContact *c, int e, int k, int node[2], int slot[2])
+{
+    int a = k ? 3 : 0, b = k ? 2 : 1;
+    node[0] = c->faceNode[4 * e + a];
+    node[1] = c->faceNode[4 * e + b];
+    slot[0] = c->faceSlot[4 * e + a];
+    slot[1] = c->faceSlot[4 * e + b];
+}
+
+/* The face across side k of face e and, through *far, which of its sides is
+ * away from e; -1 when e has no neighbour there. */
+static int neighbourAcross(const wsContact *c, int e, int k, int *far)
+{
+    int nb = c->faceNext[2 * e + k];
+    *far = nb >= 0 && c->faceNext[2 * nb] == e ? 1 : 0;
+    return nb;
+}
+
+/* The step's edge against the contact faces. The edge is a cylinder of radius
+ * r along y (r = 0: the sharp edge) with its axis at C = (x0 + r, Z + h - r).
+ * Node-to-surface contact alone lets it slip between two tread nodes; so each
+ * strip of faces along the circumference is seen by the edge as one smooth
+ * (C1) curve: the Catmull-Rom spline through the midpoints of the sides that
+ * run across the tread, one cubic segment per face. A flat facet per face
+ * would leave a kink at every node line, and the edge, pressed into a kink,
+ * is held there by the two facets' normals (a force ratio far above mu) or
+ * falls through the gap between their ranges on the convex side; the curve
+ * has one closest point to the axis, moving continuously from face to face.
+ * The face whose segment holds the closest point presses with the stiffness
+ * of its nodes together (penalty times face area) along the curve's normal,
+ * its force spread over the nodes of the four sides that shape the segment;
+ * friction, stick spring and damping as for a node, and the stick state
+ * passes with the closest point from face to face. */
 static void edgeContact(wsModel *m, double dt, double *elastic, double *dSpring, double ftot[3])
 {
     wsContact *c = &m->contact;
-    double ex = c->obsX, ez = c->groundZ + c->obsH;
+    double r = c->obsR, cx = c->obsX + r, cz = c->groundZ + c->obsH - r;
     unsigned char *was = c->faceOn;
-    /* pass 1: where the edge crosses each face (xi along its circumferential
-     * middle line, in the x-z plane: the edge runs along y) and how deep */
     for (int e = 0; e < c->nface; ++e) {
-        const int *nd = c->faceNode + 4 * e;
-        double q[4][3];
-        for (int a = 0; a < 4; ++a) {
-            q[a][0] = m->x[nd[a]];
-            q[a][1] = m->y[nd[a]];
-            q[a][2] = m->z[nd[a]];
-        }
-        double m0[3], circ[3], acr[3], *n = c->faceNormal + 3 * e;
-        for (int k = 0; k < 3; ++k) {
-            m0[k] = 0.5 * (q[0][k] + q[1][k]);
-            circ[k] = 0.5 * (q[2][k] + q[3][k]) - m0[k];
-            acr[k] = 0.5 * (q[1][k] - q[0][k] + q[2][k] - q[3][k]);
-        }
-        double cl2 = circ[0] * circ[0] + circ[2] * circ[2];
-        double xi = cl2 > 0.0 ? ((ex - m0[0]) * circ[0] + (ez - m0[2]) * circ[2]) / cl2 : -1.0;
-        c->faceXi[e] = xi;
         c->faceGap[e] = 0.0;
-        if (!(xi >= 0.0 && xi <= 1.0)) continue;
-        wsCross3(circ, acr, n);
-        double nn = wsNorm3(n);
-        for (int k = 0; k < 3; ++k) n[k] *= c->faceSign[e] / (nn > 0.0 ? nn : 1.0);
-        /* penetration of the edge behind the face; a face farther than its
-         * own length from the edge is on another part of the body */
-        double g = (m0[0] + xi * circ[0] - ex) * n[0] + (m0[2] + xi * circ[2] - ez) * n[2];
-        if (g > 0.0 && g < sqrt(cl2) && fabs(n[1]) <= 0.7) c->faceGap[e] = g;
-    }
-    /* pass 2: shares and forces */
-    for (int e = 0; e < c->nface; ++e) {
-        double *s = c->se + 3 * e, g = c->faceGap[e], xi = c->faceXi[e];
-        if (!(g > 0.0)) {
-            releaseSpring(c->faceShare[e] * c->faceK[e], s, dSpring);
-            was[e] = 0;
-            c->faceShare[e] = 0.0;
-            continue;
-        }
-        double own = fmin(xi, 1.0 - xi) + 1e-3, sum = own;
-        for (int side = 0; side < 2; ++side) {
-            int nb = c->faceNext[2 * e + side];
-            if (nb >= 0 && c->faceGap[nb] > 0.0) sum += fmin(c->faceXi[nb], 1.0 - c->faceXi[nb]) + 1e-3;
-        }
-        double share = own / sum, k = share * c->faceK[e];
-        if (!was[e]) {
-            /* the edge arrives from a neighbour: the tread point it holds
-             * keeps its stick state */
-            int from = c->faceNext[2 * e + (xi < 0.5 ? 0 : 1)];
-            if (from >= 0 && was[from])
-                for (int j = 0; j < 3; ++j) s[j] = c->se[3 * from + j];
-        }
-        /* the spring's stored energy follows the face's share */
-        *dSpring += 0.5 * (share - c->faceShare[e]) * c->faceK[e] * wsDot3(s, s);
-        was[e] = 1;
-        c->faceShare[e] = share;
-        const int *nd = c->faceNode + 4 * e;
-        const double *n = c->faceNormal + 3 * e;
-        double w[4] = {0.5 * (1.0 - xi), 0.5 * (1.0 - xi), 0.5 * xi, 0.5 * xi};
-        double v[3] = {0, 0, 0};
-        for (int a = 0; a < 4; ++a) {
-            v[0] += w[a] * m->vx[nd[a]];
-            v[1] += w[a] * m->vy[nd[a]];
-            v[2] += w[a] * m->vz[nd[a]];
-        }
-        /* the edge pushes the face into the body: along the inward normal */
-        double in[3] = {-n[0], -n[1], -n[2]};
-        double f[3], damped[3] = {0, 0, 0}, tang[3] = {0, 0, 0};
-        double fn = faceForce(k, share * c->faceCn[e], c->obsMu, in, g, v, s, dt, f, elastic, dSpring, damped, tang);
-        for (int a = 0; a < 4; ++a) {
-            int i = nd[a], qs = c->faceSlot[4 * e + a];
-            m->fix[i] += w[a] * f[0];
-            m->fiy[i] += w[a] * f[1];
-            m->fiz[i] += w[a] * f[2];
-            c->fn[qs] += w[a] * fn;
-            for (int j = 0; j < 3; ++j) {
-                c->fd[3 * qs + j] += w[a] * damped[j];
-                c->ft[3 * qs + j] += w[a] * tang[j];
+        /* the four side midpoints M[0..3] (j = 0, 3: the neighbours' far
+         * sides) and, per midpoint, its two nodes */
+        int node[4][2], slot[4][2], have[4] = {0, 1, 1, 0};
+        double M[4][3];
+        sideNodes(c, e, 0, node[1], slot[1]);
+        sideNodes(c, e, 1, node[2], slot[2]);
+        for (int k = 0; k < 2; ++k) {
+            int far, nb = neighbourAcross(c, e, k, &far), j = k ? 3 : 0;
+            if (nb >= 0) {
+                sideNodes(c, nb, far, node[j], slot[j]);
+                have[j] = 1;
             }
         }
-        for (int j = 0; j < 3; ++j) ftot[j] += f[j];
+        for (int j = 0; j < 4; ++j) {
+            if (!have[j]) continue;
+            int i0 = node[j][0], i1 = node[j][1];
+            M[j][0] = 0.5 * (m->x[i0] + m->x[i1]);
+            M[j][1] = 0.5 * (m->y[i0] + m->y[i1]);
+            M[j][2] = 0.5 * (m->z[i0] + m->z[i1]);
+        }
+        /* a free end continues the chord */
+        for (int d = 0; d < 3; ++d) {
+            if (!have[0]) M[0][d] = 2.0 * M[1][d] - M[2][d];
+            if (!have[3]) M[3][d] = 2.0 * M[2][d] - M[1][d];
+        }
+        /* a quick reject: the axis farther from the segment than its chord */
+        double chord[3] = {M[2][0] - M[1][0], M[2][1] - M[1][1], M[2][2] - M[1][2]};
+        double cl2 = chord[0] * chord[0] + chord[2] * chord[2], cl = sqrt(cl2);
+        double mx = 0.5 * (M[1][0] + M[2][0]) - cx, mz = 0.5 * (M[1][2] + M[2][2]) - cz;
+        if (!(cl > 0.0) || mx * mx + mz * mz > pow(1.5 * cl + r, 2)) continue;
+        /* closest point of the segment to the axis in the x-z plane: Newton
+         * on (P - C).P' = 0 from the chord's projection */
+        double t = ((cx - M[1][0]) * chord[0] + (cz - M[1][2]) * chord[2]) / cl2;
+        t = fmin(1.0, fmax(0.0, t));
+        double T1[3], T2[3], P[3], dP[3], g1 = 0.0;
+        for (int d = 0; d < 3; ++d) {
+            T1[d] = 0.5 * (M[2][d] - M[0][d]);
+            T2[d] = 0.5 * (M[3][d] - M[1][d]);
+        }
+        for (int it = 0; it < 8; ++it) {
+            double t2 = t * t, t3 = t2 * t;
+            double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+            double d00 = 6 * t2 - 6 * t, d10 = 3 * t2 - 4 * t + 1, d01 = -d00, d11 = 3 * t2 - 2 * t;
+            double s00 = 12 * t - 6, s10 = 6 * t - 4, s01 = -s00, s11 = 6 * t - 2;
+            double ddP[3];
+            for (int d = 0; d < 3; ++d) {
+                P[d] = h00 * M[1][d] + h10 * T1[d] + h01 * M[2][d] + h11 * T2[d];
+                dP[d] = d00 * M[1][d] + d10 * T1[d] + d01 * M[2][d] + d11 * T2[d];
+                ddP[d] = s00 * M[1][d] + s10 * T1[d] + s01 * M[2][d] + s11 * T2[d];
+            }
+            double Dx = P[0] - cx, Dz = P[2] - cz;
+            g1 = Dx * dP[0] + Dz * dP[2];
+            double g2 = dP[0] * dP[0] + dP[2] * dP[2] + Dx * ddP[0] + Dz * ddP[2];
+            if (!(g2 > 0.0)) break;
+            double tn = fmin(1.0, fmax(0.0, t - g1 / g2));
+            if (fabs(tn - t) < 1e-12) {
+                t = tn;
+                break;
+            }
+            t = tn;
+        }
+        {
+            /* P, P' at the final t */
+            double t2 = t * t, t3 = t2 * t;
+            double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+            double d00 = 6 * t2 - 6 * t, d10 = 3 * t2 - 4 * t + 1, d01 = -d00, d11 = 3 * t2 - 2 * t;
+            for (int d = 0; d < 3; ++d) {
+                P[d] = h00 * M[1][d] + h10 * T1[d] + h01 * M[2][d] + h11 * T2[d];
+                dP[d] = d00 * M[1][d] + d10 * T1[d] + d01 * M[2][d] + d11 * T2[d];
+            }
+            g1 = (P[0] - cx) * dP[0] + (P[2] - cz) * dP[2];
+            /* the closest point belongs to the neighbour when it lies beyond
+             * a shared side (at t = 1 always: the neighbour's t = 0) */
+            if ((t >= 1.0 && have[3]) || (t <= 0.0 && g1 > 0.0 && have[0])) continue;
+            c->faceXi[e] = t;
+            /* Catmull-Rom weights of the four midpoints */
+            double w[4] = {-0.5 * h10, h00 - 0.5 * h11, h01 + 0.5 * h10, 0.5 * h11};
+            if (!have[0]) {
+                w[1] += 2.0 * w[0];
+                w[2] -= w[0];
+                w[0] = 0.0;
+            }
+            if (!have[3]) {
+                w[2] += 2.0 * w[3];
+                w[1] -= w[3];
+                w[3] = 0.0;
+            }
+            /* normal: cross(P', across), outward */
+            const int *nd = c->faceNode + 4 * e;
+            double acr[3] = {0.5 * (m->x[nd[1]] - m->x[nd[0]] + m->x[nd[2]] - m->x[nd[3]]),
+                             0.5 * (m->y[nd[1]] - m->y[nd[0]] + m->y[nd[2]] - m->y[nd[3]]),
+                             0.5 * (m->z[nd[1]] - m->z[nd[0]] + m->z[nd[2]] - m->z[nd[3]])};
+            double n[3];
+            wsCross3(dP, acr, n);
+            double nn = wsNorm3(n);
+            if (!(nn > 0.0)) continue;
+            for (int d = 0; d < 3; ++d) n[d] *= c->faceSign[e] / nn;
+            /* penetration of the cylinder behind the curve; a curve farther
+             * than its own length behind the axis is another part of the body */
+            double g = (P[0] - cx) * n[0] + (P[2] - cz) * n[2] + r;
+            if (!(g > 0.0 && g < cl + r && fabs(n[1]) <= 0.7)) continue;
+            c->faceGap[e] = g;
+            double *s = c->se + 3 * e;
+            if (!was[e]) {
+                /* the closest point arrives from a neighbour: the tread point
+                 * it holds keeps its stick state */
+                int far, from = neighbourAcross(c, e, t < 0.5 ? 0 : 1, &far);
+                if (from >= 0 && was[from])
+                    for (int j = 0; j < 3; ++j) s[j] = c->se[3 * from + j];
+                *dSpring += 0.5 * c->faceK[e] * wsDot3(s, s);
+            }
+            double v[3] = {0, 0, 0};
+            for (int j = 0; j < 4; ++j)
+                for (int a = 0; a < 2 && have[j]; ++a) {
+                    int i = node[j][a];
+                    v[0] += 0.5 * w[j] * m->vx[i];
+                    v[1] += 0.5 * w[j] * m->vy[i];
+                    v[2] += 0.5 * w[j] * m->vz[i];
+                }
+            double in[3] = {-n[0], -n[1], -n[2]};
+            double f[3], damped[3] = {0, 0, 0}, tang[3] = {0, 0, 0};
+            double fn = faceForce(c->faceK[e], c->faceCn[e], c->obsMu, in, g, v, s, dt, f, elastic, dSpring, damped, tang);
+            for (int j = 0; j < 4; ++j)
+                for (int a = 0; a < 2 && have[j]; ++a) {
+                    int i = node[j][a], qs = slot[j][a];
+                    double wa = 0.5 * w[j];
+                    m->fix[i] += wa * f[0];
+                    m->fiy[i] += wa * f[1];
+                    m->fiz[i] += wa * f[2];
+                    for (int d = 0; d < 3; ++d) {
+                        c->fd[3 * qs + d] += wa * damped[d];
+                        c->ft[3 * qs + d] += wa * tang[d];
+                    }
+                }
+            /* the normal force counts for the face's own nodes (contact area,
+             * lateral deflection weights) by where the point lies on it */
+            c->fn[slot[1][0]] += 0.5 * (1.0 - t) * fn;
+            c->fn[slot[1][1]] += 0.5 * (1.0 - t) * fn;
+            c->fn[slot[2][0]] += 0.5 * t * fn;
+            c->fn[slot[2][1]] += 0.5 * t * fn;
+            for (int j = 0; j < 3; ++j) ftot[j] += f[j];
+        }
+    }
+    for (int e = 0; e < c->nface; ++e) {
+        if (c->faceGap[e] > 0.0) {
+            was[e] = 1;
+            continue;
+        }
+        /* released: a stick spring the neighbour took over was booked there */
+        if (was[e]) releaseSpring(c->faceK[e], c->se + 3 * e, dSpring);
+        was[e] = 0;
     }
 }
 
@@ -478,15 +568,35 @@ void wsContact_Apply(wsModel *m, double dt)
         } else {
             releaseSpring(k, c->sg + 3 * q, &dSpring);
         }
-        /* step x >= x0, Z <= z <= Z + h: pushed out through the nearer face */
+        /* step x >= x0, Z <= z <= Z + h with its edge rounded to radius r
+         * (centre C = (x0 + r, Z + h - r)): near the edge pushed out along the
+         * radius from C, elsewhere through the nearer face (top or front) */
         int inStep = 0;
         if (c->obstacle) {
-            double top = Z + c->obsH - m->z[i], front = m->x[i] - c->obsX;
-            if (top > 0.0 && front > 0.0) {
+            double r = c->obsR, top = Z + c->obsH - m->z[i], front = m->x[i] - c->obsX;
+            double px = front - r, pz = r - top; /* position relative to C */
+            double n[3] = {0, 0, 0}, p2 = 0.0;
+            if (px < 0.0 && pz > 0.0) {
+                /* the rounded edge's quarter (empty for a sharp edge); a node
+                 * of the contact faces meets it through the faces' curve */
+                double d = sqrt(px * px + pz * pz);
+                if (d < r && !(c->area[q] > 0.0 && c->nface > 0)) {
+                    inStep = 1;
+                    p2 = r - d;
+                    n[0] = d > 0.0 ? px / d : -M_SQRT1_2;
+                    n[2] = d > 0.0 ? pz / d : M_SQRT1_2;
+                }
+            } else if (top > 0.0 && front > 0.0) {
                 inStep = 1;
-                double nTop[3] = {0, 0, 1}, nFront[3] = {-1, 0, 0};
-                const double *n = top <= front ? nTop : nFront;
-                double p2 = top <= front ? top : front;
+                if (top <= front) {
+                    n[2] = 1.0;
+                    p2 = top;
+                } else {
+                    n[0] = -1.0;
+                    p2 = front;
+                }
+            }
+            if (inStep) {
                 fnTot += faceForce(k, c->cn[q], c->obsMu, n, p2, v, c->so + 3 * q, dt, f, &elastic, &dSpring, damped, tang);
                 for (int j = 0; j < 3; ++j) ftot[j] += f[j];
                 m->fix[i] += f[0];

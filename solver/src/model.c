@@ -191,12 +191,13 @@ static wsStatus readContactCards(wsModel *m)
     }
     if (o) {
         if (!g) return wsCard_Error(d, o, "*OBSTACLE needs *GROUND");
-        const char *const allowed[] = {"X", "HEIGHT", "MU", NULL};
+        const char *const allowed[] = {"X", "HEIGHT", "MU", "RADIUS", NULL};
         if ((s = wsCard_Allow(d, o, allowed))) return s;
         if ((s = wsCard_NoData(d, o))) return s;
         if ((s = wsCard_Double(d, o, "X", 1, 0.0, -1e6, 1e6, 0, &k->obsX))) return s;
         if ((s = wsCard_Double(d, o, "HEIGHT", 1, 0.0, 0.0, 1e6, 1, &k->obsH))) return s;
         if ((s = wsCard_Double(d, o, "MU", 0, k->mu, 0.0, 10.0, 0, &k->obsMu))) return s;
+        if ((s = wsCard_Double(d, o, "RADIUS", 0, 0.0, 0.0, k->obsH, 0, &k->obsR))) return s;
         k->obstacle = 1;
     }
     if (c) {

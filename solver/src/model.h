@@ -61,7 +61,7 @@ typedef struct wsContact {
     int groundPresent;
     double groundZ, mu, penalty;
     int obstacle;
-    double obsX, obsH, obsMu;
+    double obsX, obsH, obsMu, obsR; /* front face, height, friction, corner radius */
     /* contact faces (tread quads), for the step edge against the faces:
      * nodes p0 p1 on one side across the tread, p2 p3 on the other */
     int nface;
@@ -73,8 +73,7 @@ typedef struct wsContact {
     double *se;       /* stick springs (3 per face) of the step edge */
     int *faceNext;    /* 2 per face: the face across side p0-p1, across side p2-p3 (-1: none) */
     unsigned char *faceOn; /* the edge pressed on the face in the last step */
-    double *faceShare; /* its share of the edge in that step (its stick spring holds share * k s^2 / 2) */
-    double *faceXi, *faceGap, *faceNormal; /* scratch of the edge pass: 1, 1, 3 per face */
+    double *faceXi, *faceGap; /* scratch of the edge pass: where on the face's curve, how deep */
     /* results of the last step */
     double areaInContact, elasticEnergy, frictionDissipated;
     double force[3];  /* total force of ground and step on the body (N) */

@@ -57,6 +57,7 @@ def test_deck_text_has_every_block():
     assert keywords == ["*INCLUDE", "*MATERIAL", "*SOLID SECTION", "*MATERIAL", "*SHELL SECTION", "*HUB",
                         "*GROUND", "*OBSTACLE", "*CONTACT", "*CONTROL", "*OUTPUT"]
     assert "STRAINS=YES" in deck and "AXES=CYLINDRICAL" in deck and info["sha256"] in deck
+    assert "HEIGHT=0.03, RADIUS=0.005" in deck  # the Table 6-1 step, its edge rounded
     maneuver = deck_text(settings, physical, "maneuver", "../../mesh/mesh.inp", info)
     assert "*OBSTACLE" not in maneuver and "VY=0.3" in maneuver and "STRAINS" not in maneuver
 

@@ -74,3 +74,5 @@ def test_bad_config_names_the_key():
         component_settings({"tradeoffs": {"TO-1": [0.5, 0.5, 0.5]}})
     with pytest.raises(ComponentConfigError, match="component.evaluator"):
         component_settings({"evaluator": "abaqus"})
+    with pytest.raises(ComponentConfigError, match="component.scenarios.obstacle.obstacle_edge_radius"):
+        component_settings({"scenarios": {"obstacle": {"obstacle_height": 0.03, "obstacle_edge_radius": 0.04}}})

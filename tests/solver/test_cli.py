@@ -178,6 +178,7 @@ BAD_DECK_CASES = [
     ("ground-negative-mu", _replace("*GROUND", "*GROUND, Z=0.0, MU=-0.3")),
     ("ground-negative-penalty", _replace("*GROUND", "*GROUND, Z=0.0, MU=0.3, PENALTY=-1e9")),
     ("obstacle-negative-height", _insert_before("*CONTACT", "*OBSTACLE, X=0.5, HEIGHT=-0.05")),
+    ("obstacle-edge-radius-above-height", _insert_before("*CONTACT", "*OBSTACLE, X=0.5, HEIGHT=0.02, RADIUS=0.03")),
     ("contact-unknown-nset", _replace("*CONTACT", "*CONTACT, NSET=NOPE")),
     ("control-negative-time", _replace("*CONTROL", "*CONTROL, SETTLE_TIME=-0.01, DRIVE_TIME=0.01")),
     ("control-negative-damping", _replace("*CONTROL", "*CONTROL, SETTLE_TIME=0.01, DRIVE_TIME=0.01, DAMPING=-1")),

@@ -6,6 +6,9 @@
    the solver's normal contact damping is switched off, DAMPING_RATIO=0, for that).
 2. Resting on the top face: a block placed on the top of the step carries its weight there:
    the total contact force equals m g within 0.5 %, and the block rests at z = Z + HEIGHT.
+3. Riding over the edge: a near-rigid wheel's centre follows the circle about the edge
+   (sharp) or about the rounded edge's axis, and, skidding, the edge holds it with a
+   force on the Coulomb cone (tangential / normal = mu) whatever the mesh phase.
 """
 
 import numpy as np
@@ -75,42 +78,90 @@ def test_block_rests_on_step_top(case):
     assert 0 < sink < 1e-3 * size[2], f"block sank {sink:.3e} m into the step top"
 
 
-def test_rigid_wheel_climbs_over_step_edge(case):
-    """A near-rigid wheel pushed over the step's edge rides on the edge, not between nodes.
-
-    Frictionless ground and step, no spin, the hub pushed along +x under the load W. Once the
-    wheel has left the ground it rests on the edge (x0, h): its centre is on the circle of
-    radius R about the edge, z_c = h + sqrt(R^2 - (x0 - x_c)^2), to the facet sagitta
-    R (1 - cos(pi / n)) = 0.29 mm for n = 72 facets and the penetration (~0.01 mm here).
-    A sharp edge seen by the tread nodes alone slips between the two nodes of a facet and
-    the wheel hangs off that circle (2.6 mm low to 52 mm high on this wheel, measured).
-    """
+def _rigid_wheel_over_step(case, edge_radius, step_offset, omega, mu, drive=0.75):
+    """Run the near-rigid 72-facet wheel pushed at 0.15 m/s over a 30 mm step whose front
+    face is ``step_offset`` ahead of the wheel's front at rest; returns (run, x0, radius)."""
     from wheel_model import wheel_mesh
 
     radius, step_h, weight = 0.305, 0.03, 490.5
     # stiff (contact penetration ~0.01 mm) but light
     wheel = wheel_mesh(n_radial=2, n_circ=72, n_axial=2)
     front = np.sqrt(radius ** 2 - (radius - step_h) ** 2)
-    x0, v, ramp, drive = front + 0.004, 0.15, 0.02, 0.75
+    x0, v, ramp = front + step_offset, 0.15, 0.02
+    rounded = f", RADIUS={edge_radius:.17g}" if edge_radius else ""
     body = "\n".join([
         isotropic("STIFF", 2.0e9, 0.3, 100.0).strip(),
         "*SOLID SECTION, ELSET=WHEEL, MATERIAL=STIFF",
         "*SHELL SECTION, ELSET=BAND, MATERIAL=STIFF, THICKNESS=0.005",
-        f"*HUB, NSET=HUB, MASS=10.0, LOAD={weight:.17g}, OMEGA=0.0, VX={v:.17g}, VY=0.0, RAMP={ramp:.17g}",
-        "*GROUND, Z=0.0, MU=0.0",
-        f"*OBSTACLE, X={x0:.17g}, HEIGHT={step_h:.17g}, MU=0.0",
+        f"*HUB, NSET=HUB, MASS=10.0, LOAD={weight:.17g}, OMEGA={omega:.17g}, VX={v:.17g}, VY=0.0, RAMP={ramp:.17g}",
+        f"*GROUND, Z=0.0, MU={mu:.17g}",
+        f"*OBSTACLE, X={x0:.17g}, HEIGHT={step_h:.17g}{rounded}",
         "*CONTACT, NSET=TREAD",
         f"*CONTROL, SETTLE_TIME=0.05, DRIVE_TIME={drive:.17g}, DAMPING=2000.0, DRIVE_DAMPING=50.0, DT=2e-5",
         "*OUTPUT, HISTORY_DT=0.001",
     ]) + "\n"
-    run = case(wheel.mesh, body, timeout=600)
+    return case(wheel.mesh, body, timeout=600), x0, radius
+
+
+@pytest.mark.parametrize("edge_radius", [0.0, 0.01], ids=["sharp", "rounded"])
+def test_rigid_wheel_climbs_over_step_edge(case, edge_radius):
+    """A near-rigid wheel pushed over the step's edge rides on the edge, not between nodes.
+
+    Frictionless ground and step, no spin, the hub pushed along +x under the load W. Once the
+    wheel has left the ground it rests on the edge: its centre is on the circle of radius
+    R + r about the edge's axis (x0 + r, h - r) (r = 0: about the edge (x0, h)), to the
+    facet sagitta R (1 - cos(pi / n)) = 0.29 mm for n = 72 facets and the penetration
+    (~0.01 mm here). A sharp edge seen by the tread nodes alone slips between the two nodes
+    of a facet and the wheel hangs off that circle (2.6 mm low to 52 mm high on this wheel,
+    measured).
+    """
+    run, x0, radius = _rigid_wheel_over_step(case, edge_radius, 0.004, omega=0.0, mu=0.0)
     history = run.history()
+    step_h, r = 0.03, edge_radius
     # on the edge, past the hop of the first touch (at 0.15 m/s the wheel leaves the
     # edge for ~1 mm), and short of the top
     riding = history[(history["phase"] == 1) & (history["hub_z"] > radius + 0.004)
                      & (x0 - history["hub_x"] > 0.02) & (x0 - history["hub_x"] < 0.1)]
     assert len(riding) > 100, f"the wheel did not climb: hub_z up to {history['hub_z'].max():.4f} m"
-    geometric = step_h + np.sqrt(radius ** 2 - (x0 - riding["hub_x"]) ** 2)
+    geometric = step_h - r + np.sqrt((radius + r) ** 2 - (x0 + r - riding["hub_x"]) ** 2)
     off = riding["hub_z"] - geometric
     assert off.abs().max() < 0.5e-3, (
         f"hub centre {off.min() * 1e3:.2f} to {off.max() * 1e3:.2f} mm off the circle about the edge")
+
+
+@pytest.mark.parametrize("step_offset", [0.004, 0.0105], ids=["phase-a", "phase-b"])
+def test_rounded_edge_holds_the_tread_by_coulomb_friction_only(case, step_offset):
+    """Climbing a rounded edge while skidding, the step's force on the wheel lies on the
+    friction cone: tangential / normal = mu within 2 % (Coulomb, slip), normal along the
+    line from the edge's axis to the hub centre (a near-rigid wheel; it hops along the
+    edge, so only the samples in contact count).
+
+    The hub is pushed at v = 0.15 m/s and spun at omega = 0.4 v / R, so the tread slides
+    over the edge while the wheel climbs. Two step positions put a tread node line at
+    different places relative to the point where the wheel meets the edge (the facets are
+    26.6 mm long): a tread seen as facets holds the edge in the kink of a node line with
+    the two facets' normals, far above mu (tangential / normal about 1 on the thesis wheel
+    with a sharp edge, measured), and only at some step positions.
+    """
+    mu = 0.3
+    radius = 0.305
+    run, x0, _ = _rigid_wheel_over_step(case, 0.005, step_offset, omega=0.4 * 0.15 / radius, mu=mu)
+    history = run.history()
+    extra = pd.read_csv(run.outdir / "history_extra.csv")
+    both = history.merge(extra, on="time")
+    r = 0.005
+    riding = both[(both["phase"] == 1) & (both["hub_z"] > radius + 0.004)
+                  & (x0 - both["hub_x"] > 0.02) & (x0 - both["hub_x"] < 0.1)]
+    assert len(riding) > 100, f"the wheel did not climb: hub_z up to {history['hub_z'].max():.4f} m"
+    # unit normal from the edge's axis to the hub centre (x-z), tangent along the climb
+    dx, dz = riding["hub_x"] - (x0 + r), riding["hub_z"] - (0.03 - r)
+    length = np.hypot(dx, dz)
+    nx, nz = dx / length, dz / length
+    f_n = riding["contact_fx"] * nx + riding["contact_fz"] * nz
+    f_t = -riding["contact_fx"] * nz + riding["contact_fz"] * nx
+    # the stiff wheel hops along the edge: judge the steps in contact
+    touching = f_n > 50.0
+    assert touching.sum() > 50, f"only {touching.sum()} samples on the edge"
+    ratio = np.abs(f_t[touching]) / f_n[touching]
+    assert (ratio / mu - 1.0).abs().max() < 0.02, (
+        f"tangential / normal force at the edge {ratio.min():.3f} to {ratio.max():.3f}, mu {mu}")

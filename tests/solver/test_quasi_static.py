@@ -11,7 +11,7 @@ the time, same path), doubling the contact penalty. Each objective must change b
 than 5 %.
 
 Geometry D_w 0.61, b_w 0.254, D_h 0.3 m (Table 6-1); core: Table 6-4 solution MT;
-1 mm 304 steel tread band (Table 6-5). The normal suite runs a coarse mesh; the
+1 mm 304 steel tread band (Table 6-5); the 30 mm step's edge rounded to 5 mm. The normal suite runs a coarse mesh; the
 thesis-size mesh (1,720 hexahedra, 860 shells) is ``slow`` (about 2 min per scenario on
 2 cores; the benchmark runs its baseline).
 """
@@ -73,8 +73,6 @@ def _cases():
         for scenario, objectives in OBJECTIVES.items():
             for objective in objectives:
                 marks = [pytest.mark.slow] if size == "thesis" else []
-                if scenario == "obstacle" and objective == "max_torsional_deflection":
-                    marks.append(pytest.mark.xfail(strict=True, reason="stick-slip at the step edge: KNOWN_FAILURES.md"))
                 yield pytest.param(size, scenario, objective, marks=marks, id=f"{size}-{scenario}-{objective}")
 
 

@@ -150,11 +150,9 @@ SCENARIOS = {
 #: drive K times faster over 1/K of the time (same path), settling, the real drive and
 #: ramp times (the objectives are measured after the ramp), damping of the motion relative
 #: to the hub while driving, the solver's default penalty. Keys are scenario_deck's.
-#: The obstacle drive is compressed less and damped less than the maneuver: the tread
-#: catches on the step edge for about 6 mm of travel, a few periods of the wheel's lowest
-#: vibration (about 57 Hz) at compression 1, so faster drives or a stronger drag on the
-#: deformation rates raise its maximum torsion (+65 % at compression 4 and 300 1/s over
-#: compression 1 and 100 1/s).
+#: The obstacle drive is compressed less and damped less than the maneuver: the step
+#: impact excites the wheel's lowest vibration (about 57 Hz), and a faster drive or a
+#: stronger drag on the deformation rates moves what the tread does at the edge.
 POLICY = {
     "maneuver": dict(dt=5.5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, drive_damping=300.0,
                      real_drive_time=0.5),
@@ -172,7 +170,7 @@ STEEL_304 = (210e9, 0.33, 7804.0)
 
 def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=0.001, hub_mass=10.0,
                   settle_time=0.2, real_drive_time=0.5, real_ramp=0.1, compression=1.0, dt=None,
-                  penalty=None, damping=60.0, drive_damping=300.0, step_x=0.16, step_height=0.03, history_dt=None,
+                  penalty=None, damping=60.0, drive_damping=300.0, step_x=0.16, step_height=0.03, step_radius=0.005, history_dt=None,
                   motion=None,
                   extra_output="", extra_control=""):
     """Deck text of one drive scenario on the wheel mesh in ``mesh_file``.
@@ -182,7 +180,9 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=
     scenario : {"maneuver", "obstacle"}
         Table 6-1 case. The obstacle case adds a step of ``step_height`` (m) with its front
         face at x = ``step_x`` (m) ahead of the hub (the wheel's front touches it after
-        step_x - sqrt(R^2 - (R - h)^2) of travel).
+        step_x - sqrt(R^2 - (R - h)^2) of travel), its edge rounded to ``step_radius``
+        (m; 0: sharp, which lets penalty-penetrating tread nodes hook under the edge,
+        solver/DECK.md).
     compression : float
         Drive-time compression K: the drive runs K times faster (spin rate and hub velocity
         times K) for 1/K of ``real_drive_time`` and ``real_ramp`` (s), covering the same path.
@@ -222,7 +222,8 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=
         ground,
     ]
     if scenario == "obstacle":
-        lines.append(f"*OBSTACLE, X={step_x:.17g}, HEIGHT={step_height:.17g}")
+        lines.append(f"*OBSTACLE, X={step_x:.17g}, HEIGHT={step_height:.17g}"
+                     + (f", RADIUS={step_radius:.17g}" if step_radius else ""))
     lines += [
         "*CONTACT, NSET=TREAD",
         control,

@@ -68,6 +68,12 @@ def component_settings(section: dict | None) -> dict:
             f"config key 'component.geometry.D_h': {geometry['D_h']} m must be below "
             f"D_w = {geometry['D_w']} m"
         )
+    for name, scenario in settings["scenarios"].items():
+        if scenario["obstacle_height"] > 0.0 and scenario["obstacle_edge_radius"] > scenario["obstacle_height"]:
+            raise ComponentConfigError(
+                f"config key 'component.scenarios.{name}.obstacle_edge_radius': "
+                f"{scenario['obstacle_edge_radius']} m is above obstacle_height = {scenario['obstacle_height']} m"
+            )
     if settings["mesh"]["radial"] % settings["layers"]:
         raise ComponentConfigError(
             f"config key 'component.mesh.radial': {settings['mesh']['radial']} is not a "

@@ -18,7 +18,8 @@ Physics choices (all config values, defaults in ``component.schema.yaml``):
 - time compression c: the drive's spin rate and velocities are multiplied by c and the
   drive time divided by c (same distance, same slip ratio); the settle time is as given.
 - the step (obstacle scenario) has its front face ``obstacle_clearance`` ahead of the
-  point where the undeformed tread crosses the step's height.
+  point where the undeformed tread crosses the step's height; its edge is rounded to
+  ``obstacle_edge_radius`` (a sharp edge lets the penalty-penetrating tread hook under it).
 """
 
 from __future__ import annotations
@@ -132,7 +133,8 @@ def deck_text(
     lines.append(f"*GROUND, Z=0.0, MU={_num(scenario['mu'])}")
     if scenario["obstacle_height"] > 0.0:
         x0 = obstacle_position(geometry, scenario["obstacle_height"], scenario["obstacle_clearance"])
-        lines.append(f"*OBSTACLE, X={_num(x0)}, HEIGHT={_num(scenario['obstacle_height'])}")
+        lines.append(f"*OBSTACLE, X={_num(x0)}, HEIGHT={_num(scenario['obstacle_height'])}, "
+                     f"RADIUS={_num(scenario['obstacle_edge_radius'])}")
     lines.append("*CONTACT, NSET=TREAD")
     control = (
         f"*CONTROL, SETTLE_TIME={_num(simulation['settle_time'])}, DRIVE_TIME={_num(motion['drive_time'])}, "

@@ -410,6 +410,15 @@ $defs:
         maximum: 1
         description: Gap between the tread and the step's front face at rest (m).
         default: 0.01
+      obstacle_edge_radius:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: >
+          Radius of the step's rounded edge (m), at most obstacle_height. Keep it several
+          contact penetrations (about 0.3 mm on the thesis wheel): at a sharp edge a tread
+          node line hooks under the edge (solver/DECK.md, *OBSTACLE).
+        default: 0.005
       drive_distance:
         type: number
         exclusiveMinimum: 0
