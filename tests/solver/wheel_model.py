@@ -150,13 +150,12 @@ SCENARIOS = {
 #: drive K times faster over 1/K of the time (same path), settling, the real drive and
 #: ramp times (the objectives are measured after the ramp), damping of the motion relative
 #: to the hub while driving, the solver's default penalty. Keys are scenario_deck's.
-#: The obstacle drive is compressed less and damped less than the maneuver: the step
-#: impact excites the wheel's lowest vibration (about 57 Hz), and a faster drive or a
-#: stronger drag on the deformation rates moves what the tread does at the edge.
+#: Both scenarios share the devices; the obstacle drive is longer (the wheel meets the
+#: step and climbs its first 5 cm).
 POLICY = {
     "maneuver": dict(dt=5.5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, drive_damping=300.0,
                      real_drive_time=0.5),
-    "obstacle": dict(dt=6.5e-5, compression=2.0, settle_time=0.1, real_ramp=0.1, drive_damping=75.0,
+    "obstacle": dict(dt=5.5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, drive_damping=300.0,
                      real_drive_time=0.8),
 }
 
