@@ -78,7 +78,7 @@ def test_block_rests_on_step_top(case):
     assert 0 < sink < 1e-3 * size[2], f"block sank {sink:.3e} m into the step top"
 
 
-def _rigid_wheel_over_step(case, edge_radius, step_offset, omega, mu, drive=0.75):
+def _rigid_wheel_over_step(case, edge_radius, step_offset, omega, mu, penalty=None, drive=0.75):
     """Run the near-rigid 72-facet wheel pushed at 0.15 m/s over a 30 mm step whose front
     face is ``step_offset`` ahead of the wheel's front at rest; returns (run, x0, radius)."""
     from wheel_model import wheel_mesh
@@ -94,7 +94,7 @@ def _rigid_wheel_over_step(case, edge_radius, step_offset, omega, mu, drive=0.75
         "*SOLID SECTION, ELSET=WHEEL, MATERIAL=STIFF",
         "*SHELL SECTION, ELSET=BAND, MATERIAL=STIFF, THICKNESS=0.005",
         f"*HUB, NSET=HUB, MASS=10.0, LOAD={weight:.17g}, OMEGA={omega:.17g}, VX={v:.17g}, VY=0.0, RAMP={ramp:.17g}",
-        f"*GROUND, Z=0.0, MU={mu:.17g}",
+        f"*GROUND, Z=0.0, MU={mu:.17g}" + (f", PENALTY={penalty:.17g}" if penalty else ""),
         f"*OBSTACLE, X={x0:.17g}, HEIGHT={step_h:.17g}{rounded}",
         "*CONTACT, NSET=TREAD",
         f"*CONTROL, SETTLE_TIME=0.05, DRIVE_TIME={drive:.17g}, DAMPING=2000.0, DRIVE_DAMPING=50.0, DT=2e-5",
@@ -141,11 +141,15 @@ def test_rounded_edge_holds_the_tread_by_coulomb_friction_only(case, step_offset
     different places relative to the point where the wheel meets the edge (the facets are
     26.6 mm long): a tread seen as facets holds the edge in the kink of a node line with
     the two facets' normals, far above mu (tangential / normal about 1 on the thesis wheel
-    with a sharp edge, measured), and only at some step positions.
+    with a sharp edge, measured), and only at some step positions. With this penalty the
+    tread sinks into the edge about as deep as the thesis wheel's (0.3 mm); at a sharp edge
+    a node line then passes under it and hooks on the front face: 0.24 to 0.74 and 0.21 to
+    0.30 at the two positions (measured), where the rounded edge stays at 0.300.
     """
     mu = 0.3
     radius = 0.305
-    run, x0, _ = _rigid_wheel_over_step(case, 0.005, step_offset, omega=0.4 * 0.15 / radius, mu=mu)
+    # PENALTY 3e9 Pa/m: the tread sinks about 0.3 mm into the edge, as on the thesis wheel
+    run, x0, _ = _rigid_wheel_over_step(case, 0.005, step_offset, omega=0.4 * 0.15 / radius, mu=mu, penalty=3e9)
     history = run.history()
     extra = pd.read_csv(run.outdir / "history_extra.csv")
     both = history.merge(extra, on="time")
