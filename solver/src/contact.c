@@ -107,7 +107,6 @@ static void linkFaces(wsContact *c)
     int n = c->nface;
     c->faceNext = wsAlloc((size_t)(n > 0 ? 2 * n : 1), sizeof(int));
     c->faceOn = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(unsigned char));
-    c->faceXi = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(double));
     c->faceGap = wsAlloc((size_t)(n > 0 ? n : 1), sizeof(double));
     Side *sides = wsAlloc((size_t)(n > 0 ? 2 * n : 1), sizeof(Side));
     for (int e = 0; e < n; ++e) {
@@ -367,6 +366,26 @@ static int neighbourAcross(const wsContact *c, int e, int k, int *far)
     return nb;
 }
 
+/* The Hermite segment P(t) = h00 M1 + h10 T1 + h01 M2 + h11 T2 and, when
+ * dP / ddP are given, its first and second derivatives; h[4] receives the
+ * basis values (h00, h10, h01, h11). */
+static void hermitePoint(double t, const double M1[3], const double T1[3], const double M2[3], const double T2[3],
+                         double h[4], double P[3], double dP[3], double ddP[3])
+{
+    double t2 = t * t, t3 = t2 * t;
+    h[0] = 2 * t3 - 3 * t2 + 1;
+    h[1] = t3 - 2 * t2 + t;
+    h[2] = -2 * t3 + 3 * t2;
+    h[3] = t3 - t2;
+    double d[4] = {6 * t2 - 6 * t, 3 * t2 - 4 * t + 1, -6 * t2 + 6 * t, 3 * t2 - 2 * t};
+    double dd[4] = {12 * t - 6, 6 * t - 4, -12 * t + 6, 6 * t - 2};
+    for (int k = 0; k < 3; ++k) {
+        P[k] = h[0] * M1[k] + h[1] * T1[k] + h[2] * M2[k] + h[3] * T2[k];
+        if (dP) dP[k] = d[0] * M1[k] + d[1] * T1[k] + d[2] * M2[k] + d[3] * T2[k];
+        if (ddP) ddP[k] = dd[0] * M1[k] + dd[1] * T1[k] + dd[2] * M2[k] + dd[3] * T2[k];
+    }
+}
+
 /* The step's edge against the contact faces. The edge is a cylinder of radius
  * r along y (r = 0: the sharp edge) with its axis at C = (x0 + r, Z + h - r).
  * Node-to-surface contact alone lets it slip between two tread nodes; so each
@@ -418,7 +437,8 @@ static void edgeContact(wsModel *m, double dt, double *elastic, double *dSpring,
         double chord[3] = {M[2][0] - M[1][0], M[2][1] - M[1][1], M[2][2] - M[1][2]};
         double cl2 = chord[0] * chord[0] + chord[2] * chord[2], cl = sqrt(cl2);
         double mx = 0.5 * (M[1][0] + M[2][0]) - cx, mz = 0.5 * (M[1][2] + M[2][2]) - cz;
-        if (!(cl > 0.0) || mx * mx + mz * mz > pow(1.5 * cl + r, 2)) continue;
+        double reach = 1.5 * cl + r;
+        if (!(cl > 0.0) || mx * mx + mz * mz > reach * reach) continue;
         /* closest point of the segment to the axis in the x-z plane: Newton
          * on (P - C).P' = 0 from the chord's projection */
         double t = ((cx - M[1][0]) * chord[0] + (cz - M[1][2]) * chord[2]) / cl2;
@@ -428,44 +448,27 @@ static void edgeContact(wsModel *m, double dt, double *elastic, double *dSpring,
             T1[d] = 0.5 * (M[2][d] - M[0][d]);
             T2[d] = 0.5 * (M[3][d] - M[1][d]);
         }
+        double h[4];
         for (int it = 0; it < 8; ++it) {
-            double t2 = t * t, t3 = t2 * t;
-            double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
-            double d00 = 6 * t2 - 6 * t, d10 = 3 * t2 - 4 * t + 1, d01 = -d00, d11 = 3 * t2 - 2 * t;
-            double s00 = 12 * t - 6, s10 = 6 * t - 4, s01 = -s00, s11 = 6 * t - 2;
             double ddP[3];
-            for (int d = 0; d < 3; ++d) {
-                P[d] = h00 * M[1][d] + h10 * T1[d] + h01 * M[2][d] + h11 * T2[d];
-                dP[d] = d00 * M[1][d] + d10 * T1[d] + d01 * M[2][d] + d11 * T2[d];
-                ddP[d] = s00 * M[1][d] + s10 * T1[d] + s01 * M[2][d] + s11 * T2[d];
-            }
+            hermitePoint(t, M[1], T1, M[2], T2, h, P, dP, ddP);
             double Dx = P[0] - cx, Dz = P[2] - cz;
             g1 = Dx * dP[0] + Dz * dP[2];
             double g2 = dP[0] * dP[0] + dP[2] * dP[2] + Dx * ddP[0] + Dz * ddP[2];
             if (!(g2 > 0.0)) break;
             double tn = fmin(1.0, fmax(0.0, t - g1 / g2));
-            if (fabs(tn - t) < 1e-12) {
-                t = tn;
-                break;
-            }
+            if (fabs(tn - t) < 1e-12) break;
             t = tn;
         }
         {
             /* P, P' at the final t */
-            double t2 = t * t, t3 = t2 * t;
-            double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
-            double d00 = 6 * t2 - 6 * t, d10 = 3 * t2 - 4 * t + 1, d01 = -d00, d11 = 3 * t2 - 2 * t;
-            for (int d = 0; d < 3; ++d) {
-                P[d] = h00 * M[1][d] + h10 * T1[d] + h01 * M[2][d] + h11 * T2[d];
-                dP[d] = d00 * M[1][d] + d10 * T1[d] + d01 * M[2][d] + d11 * T2[d];
-            }
+            hermitePoint(t, M[1], T1, M[2], T2, h, P, dP, NULL);
             g1 = (P[0] - cx) * dP[0] + (P[2] - cz) * dP[2];
             /* the closest point belongs to the neighbour when it lies beyond
              * a shared side (at t = 1 always: the neighbour's t = 0) */
             if ((t >= 1.0 && have[3]) || (t <= 0.0 && g1 > 0.0 && have[0])) continue;
-            c->faceXi[e] = t;
             /* Catmull-Rom weights of the four midpoints */
-            double w[4] = {-0.5 * h10, h00 - 0.5 * h11, h01 + 0.5 * h10, 0.5 * h11};
+            double w[4] = {-0.5 * h[1], h[0] - 0.5 * h[3], h[2] + 0.5 * h[1], 0.5 * h[3]};
             if (!have[0]) {
                 w[1] += 2.0 * w[0];
                 w[2] -= w[0];

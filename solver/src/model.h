@@ -73,7 +73,7 @@ typedef struct wsContact {
     double *se;       /* stick springs (3 per face) of the step edge */
     int *faceNext;    /* 2 per face: the face across side p0-p1, across side p2-p3 (-1: none) */
     unsigned char *faceOn; /* the edge pressed on the face in the last step */
-    double *faceXi, *faceGap; /* scratch of the edge pass: where on the face's curve, how deep */
+    double *faceGap;  /* scratch of the edge pass: how deep the edge is behind the face's curve */
     /* results of the last step */
     double areaInContact, elasticEnergy, frictionDissipated;
     double force[3];  /* total force of ground and step on the body (N) */
