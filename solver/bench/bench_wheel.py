@@ -99,7 +99,8 @@ def main(argv=None):
         policy = scenario_policy(args, scenario)
         print(f"{scenario:9s} DT {policy['dt']:g} s, compression {policy['compression']:g}, settle "
               f"{policy['settle_time']:g} s, ramp {policy['real_ramp']:g} s, drive {policy['real_drive_time']:g} s "
-              f"(real), drive damping {policy['drive_damping']:g} 1/s")
+              f"(real, measured from {policy['real_ramp'] + policy['real_startup']:g} s), "
+              f"drive damping {policy['drive_damping']:g} 1/s")
         deck = workdir / f"{scenario}.deck"
         deck.write_text(scenario_deck(scenario, **policy,
                                       extra_control=f", MASS_SCALING={args.mass_scaling}" if args.mass_scaling else ""))

@@ -7,8 +7,15 @@ deflection) describe a slow (quasi-static) drive and must not depend on them. Ea
 is perturbed on its own from the scenario's policy (``wheel_model.POLICY``, the one the
 benchmark times): halving the added mass (the target step DT divided by sqrt 2, mass scaling adding
 rho (DT / dt_e)^2 per element), halving the drive-time compression (half the speeds, twice
-the time, same path), doubling the contact penalty. Each objective must change by less
-than 5 %.
+the time, same path), doubling the contact penalty, and halving the drive damping (the
+damping of the motion relative to the hub: it resists the wheel's deformation rates, so it
+drags a wheel that dents on the step). Each objective must change by less than 5 %.
+
+The objectives are measured from 0.25 s of real drive on (``wheel_model.POLICY``): after
+the start-up swing of the tread's twist, which depends on the ramp and on the damping.
+A slow case also runs each scenario with no device at all but the penalty (no mass scaling,
+no compression; the drive damping has nothing to calm there but the start) and requires the
+policy's objectives within 5 % of it.
 
 Geometry D_w 0.61, b_w 0.254, D_h 0.3 m (Table 6-1); core: Table 6-4 solution MT;
 1 mm 304 steel tread band (Table 6-5); the 30 mm step's edge rounded to 5 mm. The normal suite runs a coarse mesh; the
@@ -28,7 +35,7 @@ from wheel_model import POLICY, scenario_deck, wheel_mesh
 OBJECTIVES = {"maneuver": ["max_lateral_deflection"],
               "obstacle": ["rms_contact_area", "max_torsional_deflection"]}
 MESHES = {"coarse": dict(n_radial=2, n_circ=48, n_axial=4), "thesis": dict(n_radial=2, n_circ=86, n_axial=10)}
-VARIANTS = ("half-added-mass", "half-compression", "double-penalty")
+VARIANTS = ("half-added-mass", "half-compression", "double-penalty", "half-drive-damping")
 
 _cache = {}
 
@@ -44,14 +51,16 @@ def _sensitivity(wheelsim, folder, size, scenario):
     policy = POLICY[scenario]
     dt, k = policy["dt"], policy["compression"]
 
-    def run(name, dt, compression, penalty=None):
+    def run(name, dt, compression, penalty=None, damping_factor=1.0):
         deck = folder / f"{name}.deck"
-        deck.write_text(scenario_deck(scenario, **{**policy, "dt": dt, "compression": compression}, penalty=penalty))
+        deck.write_text(scenario_deck(scenario, **{**policy, "dt": dt, "compression": compression,
+                                                   "drive_damping": damping_factor * policy["drive_damping"]},
+                                      penalty=penalty))
         return run_ok(wheelsim, deck, outdir=folder / name, timeout=1800).summary()
 
     base = run("baseline", dt, k)
     jobs = {"half-added-mass": (dt / np.sqrt(2), k), "half-compression": (dt, k / 2),
-            "double-penalty": (dt, k, 2 * base["penalty"])}
+            "double-penalty": (dt, k, 2 * base["penalty"]), "half-drive-damping": (dt, k, None, 0.5)}
     with ThreadPoolExecutor(max_workers=cpu_count()) as pool:
         runs = dict(zip(jobs, pool.map(lambda name: run(name, *jobs[name]), jobs)))
     versions = {name: s["version"] for name, s in runs.items()}
@@ -84,3 +93,19 @@ def test_objective_is_quasi_static(wheelsim, tmp_path_factory, size, scenario, o
     report = ", ".join(f"{name} {value:+.2%}" for name, value in moved.items())
     assert all(abs(v) < 0.05 for v in moved.values()), (
         f"{size} wheel, {scenario}: {objective} (baseline {base[objective]:.4e}) moved by 5 % or more: {report}")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scenario", list(OBJECTIVES))
+def test_policy_matches_the_run_without_devices(wheelsim, tmp_path_factory, scenario):
+    """The thesis wheel at the real rates on the stable step (about 5 min per scenario)."""
+    folder = tmp_path_factory.getbasetemp() / f"quasi_static_thesis_{scenario}"
+    base, _ = _sensitivity(wheelsim, folder, "thesis", scenario)
+    policy = POLICY[scenario]
+    deck = folder / "no-devices.deck"
+    deck.write_text(scenario_deck(scenario, **{**policy, "dt": None, "compression": 1.0}))
+    reference = run_ok(wheelsim, deck, outdir=folder / "no-devices", timeout=3600).summary()
+    assert reference["added_mass"] == 0
+    moved = {objective: base[objective] / reference[objective] - 1 for objective in OBJECTIVES[scenario]}
+    report = ", ".join(f"{name} {value:+.2%}" for name, value in moved.items())
+    assert all(abs(v) < 0.05 for v in moved.values()), f"{scenario}: policy against the run without devices: {report}"

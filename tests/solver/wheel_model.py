@@ -17,6 +17,8 @@ from dataclasses import dataclass
 import meshio
 import numpy as np
 
+from lunarwheel.deck import solver_material_constants
+
 __all__ = ["WheelMesh", "wheel_mesh"]
 
 
@@ -145,18 +147,21 @@ SCENARIOS = {
 }
 
 #: The numerical devices of a drive run on the thesis-size wheel, per scenario, checked by
-#: test_quasi_static.py (halving the added mass or the compression, or doubling the
-#: penalty) and timed by solver/bench/bench_wheel.py: selective mass scaling to DT, the
-#: drive K times faster over 1/K of the time (same path), settling, the real drive and
-#: ramp times (the objectives are measured after the ramp), damping of the motion relative
-#: to the hub while driving, the solver's default penalty. Keys are scenario_deck's.
-#: Both scenarios share the devices; the obstacle drive is longer (the wheel meets the
-#: step and climbs its first 5 cm).
+#: test_quasi_static.py (halving the added mass, the compression or the drive damping, or
+#: doubling the penalty) and timed by solver/bench/bench_wheel.py: selective mass scaling
+#: to DT, the drive K times faster over 1/K of the time (same path), settling, the real
+#: drive and ramp times, damping of the motion relative to the hub while driving, the
+#: solver's default penalty. Keys are scenario_deck's. The objectives are measured from
+#: 0.25 s of real drive on (ramp 0.1 s, then 0.15 s for the swing of the tread's twist that
+#: the start from rest leaves; the swing depends on the ramp and the damping, not on the
+#: wheel). The obstacle run is compressed half as much, with less mass scaling: the wheel meets
+#: the step at 0.33 s of real drive, and the twist peak there is a short transient that
+#: compression 4 inflated and mass scaling damped (half the added mass: +9 %).
 POLICY = {
-    "maneuver": dict(dt=5.5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, drive_damping=300.0,
-                     real_drive_time=0.5),
-    "obstacle": dict(dt=5.5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, drive_damping=300.0,
-                     real_drive_time=0.8),
+    "maneuver": dict(dt=5.5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, real_startup=0.15,
+                     drive_damping=300.0, real_drive_time=0.5),
+    "obstacle": dict(dt=4.5e-5, compression=2.0, settle_time=0.1, real_ramp=0.1, real_startup=0.15,
+                     drive_damping=300.0, real_drive_time=0.5),
 }
 
 #: Table 6-4 of the thesis, solution MT (the stiffest in torsion): E_xx, E_yy, E_zz, G_xy,
@@ -167,8 +172,17 @@ CORE_MT = (1.13e6, 1.67e6, 0.61e6, 2.08e6, 1.14e6, 2.01e6, 0.13, 0.24, 0.08, 20.
 STEEL_304 = (210e9, 0.33, 7804.0)
 
 
-def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=0.001, hub_mass=10.0,
-                  settle_time=0.2, real_drive_time=0.5, real_ramp=0.1, compression=1.0, dt=None,
+def core_constants(core=CORE_MT, axes="cylindrical"):
+    """The solver's ``E1 .. nu31, density`` of a design given as ``CORE_MT`` is (x, y, z
+    constants), on the campaign's axes (lunarwheel.deck): cylindrical = x circumferential,
+    y axial, z radial at the patch and carried round the wheel; cartesian = global x, y, z."""
+    names = ("E_xx", "E_yy", "E_zz", "G_xy", "G_yz", "G_zx", "nu_xy", "nu_yz", "nu_zx")
+    material = dict(zip(names, core[:9]), rho_rel=1.0)
+    return solver_material_constants(material, core[9], axes)
+
+
+def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, axes="cartesian", band_thickness=0.001, hub_mass=10.0,
+                  settle_time=0.2, real_drive_time=0.5, real_ramp=0.1, real_startup=0.0, compression=1.0, dt=None,
                   penalty=None, damping=60.0, drive_damping=300.0, step_x=0.16, step_height=0.03, step_radius=0.005, history_dt=None,
                   motion=None,
                   extra_output="", extra_control=""):
@@ -182,11 +196,22 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=
         step_x - sqrt(R^2 - (R - h)^2) of travel), its edge rounded to ``step_radius``
         (m; 0: sharp, which lets penalty-penetrating tread nodes hook under the edge,
         solver/DECK.md).
+    real_startup : float
+        Uncompressed time after the ramp before the objectives are measured (s; the deck's
+        OBJECTIVE_START is (real_ramp + real_startup) / K): the start from rest leaves a
+        torsional swing that belongs to the way the run starts, not to the scenario.
     compression : float
         Drive-time compression K: the drive runs K times faster (spin rate and hub velocity
         times K) for 1/K of ``real_drive_time`` and ``real_ramp`` (s), covering the same path.
     dt : float or None
         Target step for mass scaling (s); None: no mass scaling.
+    core, axes : tuple, {"cylindrical", "cartesian"}
+        The core's design constants (as ``CORE_MT``) and their axes (``core_constants``;
+        default: Table 6-4's x, y, z as global axes). Cartesian axes turn with the wheel,
+        so a Cartesian core's stiffness under the patch changes as it rolls (its twist on
+        flat ground fell from 5.7e-4 to 3e-5 rad over 25 degrees of roll at a steady
+        45 N m; an isotropic core's stayed at 9.4e-4 rad within 4 %); the campaign's
+        default is cylindrical.
     penalty : float or None
         Ground/obstacle contact penalty (Pa/m); None: the solver's default.
     damping : float
@@ -211,10 +236,10 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=
         f"** {scenario} scenario (thesis Table 6-1), drive compressed {k:g} times",
         f"*INCLUDE, INPUT={mesh_file}",
         "*MATERIAL, NAME=CORE, TYPE=ORTHOTROPIC",
-        ", ".join(repr(float(v)) for v in core),
+        ", ".join(repr(float(v)) for v in core_constants(core, axes)),
         "*MATERIAL, NAME=STEEL, TYPE=ISOTROPIC",
         ", ".join(repr(float(v)) for v in STEEL_304),
-        "*SOLID SECTION, ELSET=WHEEL, MATERIAL=CORE, AXES=CARTESIAN",
+        f"*SOLID SECTION, ELSET=WHEEL, MATERIAL=CORE, AXES={axes.upper()}",
         f"*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL, THICKNESS={band_thickness:.17g}",
         f"*HUB, NSET=HUB, MASS={hub_mass:.17g}, LOAD={case['load']:.17g}, OMEGA={case['omega'] * k:.17g}, "
         f"VX={case['vx'] * k:.17g}, VY={case['vy'] * k:.17g}, RAMP={real_ramp / k:.17g}",
@@ -226,6 +251,7 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, band_thickness=
     lines += [
         "*CONTACT, NSET=TREAD",
         control,
-        f"*OUTPUT, HISTORY_DT={history_dt or total / 500:.17g}" + extra_output,
+        f"*OUTPUT, HISTORY_DT={history_dt or total / 500:.17g}"
+        + (f", OBJECTIVE_START={(real_ramp + real_startup) / k:.17g}" if real_startup else "") + extra_output,
     ]
     return "\n".join(lines) + "\n"

@@ -217,6 +217,9 @@ properties:
           Damping of the motion relative to the hub while driving (1/s): it calms the
           vibrations the start-up ramp leaves without dragging the rolling, sliding wheel
           (the value of the solver's quasi-static check, tests/solver/test_quasi_static.py).
+          It resists deformation rates, so it adds to the force of a wheel denting on the
+          step (solver/DECK.md, DRIVE_DAMPING): at the real rates a cylindrical-axes core
+          climbed at 62-73 N m with 300 1/s against 55-60 N m with 75 1/s.
         default: 300.0
       drive_ramp_fraction:
         type: number
