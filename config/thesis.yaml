@@ -11,9 +11,11 @@ component:
   material_axes: cylindrical
   tread_band: {enabled: true, thickness: 0.0005}
   # The steel band limits the stable step to about 1e-5 s; selective mass scaling to
-  # 1e-4 s keeps the wheel's rigid-body inertia and changes the objectives by about 1 %
-  # (measured on the coarse mesh) for a tenth of the steps.
-  simulation: {dt: 1.0e-4}
+  # 7e-5 s keeps the wheel's rigid-body inertia for a tenth of the steps. Measured on
+  # thesis.yaml's wheel (MT design) against the run without mass scaling: obstacle max
+  # torsion +1.3 %, RMS area -0.1 %, maneuver lateral deflection +0.6 %; at 1e-4 s the
+  # torsion was 16-23 % high (the wheel rings after meeting the step).
+  simulation: {dt: 7.0e-5}
   algorithm:
     population: 10
     evaluations: 1000

@@ -215,12 +215,12 @@ properties:
         minimum: 0
         description: >
           Damping of the motion relative to the hub while driving (1/s): it calms the
-          vibrations the start-up ramp leaves without dragging the rolling, sliding wheel
-          (the value of the solver's quasi-static check, tests/solver/test_quasi_static.py).
+          vibrations the start-up ramp leaves without dragging the rolling, sliding wheel.
           It resists deformation rates, so it adds to the force of a wheel denting on the
-          step (solver/DECK.md, DRIVE_DAMPING): at the real rates a cylindrical-axes core
-          climbed at 62-73 N m with 300 1/s against 55-60 N m with 75 1/s.
-        default: 300.0
+          step (solver/DECK.md, DRIVE_DAMPING). On config/thesis.yaml (MT design) half of
+          75 1/s moves every objective by less than 1.5 %; with 300 1/s (and mass scaling to
+          1e-4 s) the obstacle's maximum torsion was 16 % above the run without mass scaling.
+        default: 75.0
       drive_ramp_fraction:
         type: number
         minimum: 0
