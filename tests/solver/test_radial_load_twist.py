@@ -22,7 +22,7 @@ the angle phi from the bottom (towards +x), damped to rest.
 import numpy as np
 import pytest
 
-from wsharness import isotropic, node_table, orthotropic
+from wsharness import isotropic, node_table, orthotropic, run_ok, write_case
 from wheel_model import CORE_MT, wheel_mesh
 
 N_CIRC, N_AXIAL = 24, 2
@@ -30,6 +30,8 @@ LOAD = 400.0  # N, over the tread's node line at phi
 
 
 def _twist(case, material, axes, phi_deg):
+    """Mean rotation of the tread about the axle (rad) and mean inward displacement of the
+    loaded node line (m), at rest under the line load phi_deg from the bottom."""
     wheel = wheel_mesh(n_radial=2, n_circ=N_CIRC, n_axial=N_AXIAL)
     points = wheel.mesh.points
     centre = wheel.hub_centre
@@ -73,14 +75,11 @@ CORE_ORTHO = orthotropic("CORE", *CORE_MT)
 
 @pytest.fixture(scope="module")
 def cartesian_45(tmp_path_factory, wheelsim):
-    """Twist and dent of the Cartesian MT core under the load 45 degrees off the bottom."""
-    return _twist(_module_case(tmp_path_factory, wheelsim), CORE_ORTHO, "CARTESIAN", 45.0)
-
-
-def _module_case(tmp_path_factory, wheelsim):
-    from wsharness import run_ok, write_case
+    """Twist and dent of the Cartesian MT core under the load 45 degrees off the bottom
+    (shared by the tests of this module)."""
     folder = tmp_path_factory.mktemp("twist")
-    return lambda mesh, body, name: run_ok(wheelsim, write_case(folder / name, mesh, body))
+    case = lambda mesh, body, name: run_ok(wheelsim, write_case(folder / name, mesh, body))  # noqa: E731
+    return _twist(case, CORE_ORTHO, "CARTESIAN", 45.0)
 
 
 def test_cartesian_core_twists_under_radial_load_off_its_axes(case, cartesian_45):
