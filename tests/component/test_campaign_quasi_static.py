@@ -6,7 +6,8 @@ selective mass scaling of the steel band (``simulation.dt``) and the schema's dr
 6-4 MT design, with the campaign's own decks (``lunarwheel.deck``) and mesh, halving the
 added mass (dt / sqrt 2) or the drive damping must move each objective by less than 5 %; the
 slow case also requires the campaign's objectives within 5 % of the same runs without mass
-scaling (about 4 min). With the former settings (dt 1e-4 s, 300 1/s) the obstacle's maximum
+scaling (about 4 min). The embedded default campaign (no band, the stable step) is checked
+for the drive damping alone. With the former settings (dt 1e-4 s, 300 1/s) the obstacle's maximum
 torsion was 16 % above that run: the wheel meets the step during the start-up ramp and the
 measured part opens while it still rings.
 """
@@ -34,10 +35,10 @@ MT = dict(E_xx=1.13e6, E_yy=1.67e6, E_zz=0.61e6, G_xy=2.08e6, G_yz=1.14e6, G_zx=
 MT_DENSITY = 20.3
 
 
-def _objectives(folder, simulation_changes):
-    """Both scenarios of the thesis campaign for the MT design: {objective: value}."""
-    config = yaml.safe_load((ROOT / "config" / "thesis.yaml").read_text())
-    component = copy.deepcopy(config["component"])
+def _objectives(folder, simulation_changes, config_name="thesis.yaml"):
+    """Both scenarios of a campaign config for the MT design: {objective: value}."""
+    config = yaml.safe_load((ROOT / "config" / config_name).read_text())
+    component = copy.deepcopy(config.get("component", {}))
     component["simulation"] = {**component.get("simulation", {}), **simulation_changes}
     settings = component_settings(component)
     folder.mkdir(parents=True)
@@ -65,9 +66,9 @@ def baseline(tmp_path_factory):
     return _objectives(tmp_path_factory.mktemp("campaign_qs") / "baseline", {})
 
 
-def _settings():
-    config = yaml.safe_load((ROOT / "config" / "thesis.yaml").read_text())
-    return component_settings(config["component"])["simulation"]
+def _settings(config_name="thesis.yaml"):
+    config = yaml.safe_load((ROOT / "config" / config_name).read_text())
+    return component_settings(config.get("component", {}))["simulation"]
 
 
 @pytest.mark.parametrize("variant", ["half-added-mass", "half-drive-damping"])
@@ -79,6 +80,18 @@ def test_thesis_campaign_objectives_do_not_follow_the_devices(tmp_path, baseline
     moved = {name: value / baseline[name] - 1 for name, value in _objectives(tmp_path / variant, changes).items()}
     report = ", ".join(f"{name} {value:+.2%}" for name, value in moved.items())
     assert all(abs(v) < 0.05 for v in moved.values()), f"{variant}: {report} (baseline {baseline})"
+
+
+def test_default_campaign_objectives_do_not_follow_the_drive_damping(tmp_path):
+    """The embedded default (config/config.yaml: no band, the stable step, so no mass
+    scaling): only the drive damping is a device there."""
+    simulation = _settings("config.yaml")
+    assert simulation["dt"] == 0
+    base = _objectives(tmp_path / "baseline", {}, "config.yaml")
+    half = _objectives(tmp_path / "half-drive-damping", {"drive_damping": simulation["drive_damping"] / 2}, "config.yaml")
+    moved = {name: half[name] / base[name] - 1 for name in base}
+    report = ", ".join(f"{name} {value:+.2%}" for name, value in moved.items())
+    assert all(abs(v) < 0.05 for v in moved.values()), f"half-drive-damping: {report} (baseline {base})"
 
 
 @pytest.mark.slow
