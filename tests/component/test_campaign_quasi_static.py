@@ -35,12 +35,17 @@ MT = dict(E_xx=1.13e6, E_yy=1.67e6, E_zz=0.61e6, G_xy=2.08e6, G_yz=1.14e6, G_zx=
 MT_DENSITY = 20.3
 
 
-def _objectives(folder, simulation_changes, config_name="thesis.yaml"):
-    """Both scenarios of a campaign config for the MT design: {objective: value}."""
+def _campaign_settings(config_name, simulation_changes=None):
+    """Validated component settings of ``config/<config_name>``, simulation keys replaced."""
     config = yaml.safe_load((ROOT / "config" / config_name).read_text())
     component = copy.deepcopy(config.get("component", {}))
-    component["simulation"] = {**component.get("simulation", {}), **simulation_changes}
-    settings = component_settings(component)
+    component["simulation"] = {**component.get("simulation", {}), **(simulation_changes or {})}
+    return component_settings(component)
+
+
+def _objectives(folder, simulation_changes, config_name="thesis.yaml"):
+    """Both scenarios of a campaign config for the MT design: {objective: value}."""
+    settings = _campaign_settings(config_name, simulation_changes)
     folder.mkdir(parents=True)
     info = write_wheel_mesh(settings, folder / "mesh.inp", folder / "mesh.json")
     physical = {**MT, "rho_rel": MT_DENSITY / settings["base_density"]}
@@ -66,14 +71,9 @@ def baseline(tmp_path_factory):
     return _objectives(tmp_path_factory.mktemp("campaign_qs") / "baseline", {})
 
 
-def _settings(config_name="thesis.yaml"):
-    config = yaml.safe_load((ROOT / "config" / config_name).read_text())
-    return component_settings(config.get("component", {}))["simulation"]
-
-
 @pytest.mark.parametrize("variant", ["half-added-mass", "half-drive-damping"])
 def test_thesis_campaign_objectives_do_not_follow_the_devices(tmp_path, baseline, variant):
-    simulation = _settings()
+    simulation = _campaign_settings("thesis.yaml")["simulation"]
     assert simulation["dt"] > 0, "thesis.yaml is expected to use mass scaling"
     changes = ({"dt": simulation["dt"] / 2**0.5} if variant == "half-added-mass"
                else {"drive_damping": simulation["drive_damping"] / 2})
@@ -85,7 +85,7 @@ def test_thesis_campaign_objectives_do_not_follow_the_devices(tmp_path, baseline
 def test_default_campaign_objectives_do_not_follow_the_drive_damping(tmp_path):
     """The embedded default (config/config.yaml: no band, the stable step, so no mass
     scaling): only the drive damping is a device there."""
-    simulation = _settings("config.yaml")
+    simulation = _campaign_settings("config.yaml")["simulation"]
     assert simulation["dt"] == 0
     base = _objectives(tmp_path / "baseline", {}, "config.yaml")
     half = _objectives(tmp_path / "half-drive-damping", {"drive_damping": simulation["drive_damping"] / 2}, "config.yaml")

@@ -98,7 +98,7 @@ def test_objective_is_quasi_static(wheelsim, tmp_path_factory, size, scenario, o
 @pytest.mark.slow
 @pytest.mark.parametrize("scenario", list(OBJECTIVES))
 def test_policy_matches_the_run_without_devices(wheelsim, tmp_path_factory, scenario):
-    """The thesis wheel at the real rates on the stable step (about 5 min per scenario)."""
+    """The thesis wheel at the real rates on the stable step (about 3 min per scenario)."""
     folder = tmp_path_factory.getbasetemp() / f"quasi_static_thesis_{scenario}"
     base, _ = _sensitivity(wheelsim, folder, "thesis", scenario)
     policy = POLICY[scenario]

@@ -172,7 +172,7 @@ CORE_MT = (1.13e6, 1.67e6, 0.61e6, 2.08e6, 1.14e6, 2.01e6, 0.13, 0.24, 0.08, 20.
 STEEL_304 = (210e9, 0.33, 7804.0)
 
 
-def core_constants(core=CORE_MT, axes="cylindrical"):
+def core_constants(core, axes):
     """The solver's ``E1 .. nu31, density`` of a design given as ``CORE_MT`` is (x, y, z
     constants), on the campaign's axes (lunarwheel.deck): cylindrical = x circumferential,
     y axial, z radial at the patch and carried round the wheel; cartesian = global x, y, z."""
