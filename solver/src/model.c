@@ -67,13 +67,15 @@ static wsStatus readControl(wsModel *m)
     k->gravity = 0.0;
     k->energyTol = 0.1;
     k->safety = 0.9;
+    k->contactFactor = WS_CONTACT_FACTOR;
     k->maxSteps = 50000000L;
     k->selective = 1;
     k->massSolverCg = 0;
     if (s) return s;
     if (!c) return ws_ok;
     const char *const allowed[] = {"SETTLE_TIME", "DRIVE_TIME", "DAMPING", "DRIVE_DAMPING", "DT",
-                                   "MAX_STEPS", "GRAVITY", "ENERGY_TOL", "SAFETY", "MASS_SCALING", "MASS_SOLVER", NULL};
+                                   "MAX_STEPS", "GRAVITY", "ENERGY_TOL", "SAFETY", "CONTACT_FACTOR", "MASS_SCALING",
+                                   "MASS_SOLVER", NULL};
     if ((s = wsCard_Allow(d, c, allowed))) return s;
     if ((s = wsCard_NoData(d, c))) return s;
     if ((s = wsCard_Double(d, c, "SETTLE_TIME", 0, 0.0, 0.0, 1e6, 0, &k->settleTime))) return s;
@@ -84,6 +86,7 @@ static wsStatus readControl(wsModel *m)
     if ((s = wsCard_Double(d, c, "GRAVITY", 0, 0.0, -1e4, 1e4, 0, &k->gravity))) return s;
     if ((s = wsCard_Double(d, c, "ENERGY_TOL", 0, 0.1, 0.0, 1e12, 1, &k->energyTol))) return s;
     if ((s = wsCard_Double(d, c, "SAFETY", 0, 0.9, 0.0, 1.0, 1, &k->safety))) return s;
+    if ((s = wsCard_Double(d, c, "CONTACT_FACTOR", 0, WS_CONTACT_FACTOR, 2.0, 1e4, 0, &k->contactFactor))) return s;
     if ((s = wsCard_Long(d, c, "MAX_STEPS", 0, 50000000L, 1, 2000000000L, &k->maxSteps))) return s;
     if (!wsCard_Find(c, "DT")) k->dtTarget = 0.0;
     const char *ms;
@@ -771,13 +774,24 @@ static void setupMassSolver(wsModel *m)
 static void setupTimeStep(wsModel *m)
 {
     double *kNode = wsAlloc((size_t)m->nn, sizeof(double));
+    double *kNodeScaled = wsAlloc((size_t)m->nn, sizeof(double));
     double *kNodeSelective = wsAlloc((size_t)m->nn, sizeof(double));
-    /* the contact springs count 4 times (omega_c dt <= 0.9 at SAFETY 0.9):
-     * a node starting to touch then gains little energy (no chatter); twice
-     * that with an obstacle (a node can press on ground and step at once) */
+    /* The stable step counts each contact spring CONTACT_FACTOR times (default
+     * 24: omega_c dt <= 0.37 at SAFETY 0.9), so that it resolves a node's
+     * touch: central differences gain about (omega_c dt)^2 / 3 of the energy a
+     * spring takes up as it switches on, and a touch on the stiff default
+     * penalty excites the elements' fastest modes, whose energy the balance
+     * books at whole steps. An elastic impact then balances within 0.5 % (4
+     * times: 4.3 %; tests/solver/test_energy.py). Scaling the mass to a
+     * target step (a quasi-static run) counts them 4 times, twice that with an
+     * obstacle (a node can press on ground and step at once): a node starting
+     * to touch gains little energy (no chatter) without mass added for the
+     * margin. A selectively scaled node keeps the rigorous bound, k_i once,
+     * twice with an obstacle. */
     double factor = m->contact.obstacle ? 2.0 : 1.0;
     for (int c = 0; c < m->contact.n; ++c) {
-        kNode[m->contact.node[c]] = 4.0 * factor * m->contact.k[c];
+        kNode[m->contact.node[c]] = m->control.contactFactor * m->contact.k[c];
+        kNodeScaled[m->contact.node[c]] = 4.0 * factor * m->contact.k[c];
         kNodeSelective[m->contact.node[c]] = factor * m->contact.k[c];
     }
     double safety = m->control.safety;
@@ -801,21 +815,21 @@ static void setupTimeStep(wsModel *m)
             for (int it = 0; it < 50; ++it) {
                 int changed = 0;
                 for (int h = 0; h < m->nhex; ++h) {
-                    double l = m->hexLam[h] / m->hexScale[h] + contactRate(m, m->hexNode + 8 * h, 8, kNode);
+                    double l = m->hexLam[h] / m->hexScale[h] + contactRate(m, m->hexNode + 8 * h, 8, kNodeScaled);
                     if (l > lamT * 1.0000001) {
                         m->hexScale[h] *= l / lamT;
                         changed = 1;
                     }
                 }
                 for (int k = 0; k < m->nshell; ++k) {
-                    double l = m->shLam[k] / m->shScale[k] + contactRate(m, m->shNode + 4 * k, 4, kNode);
+                    double l = m->shLam[k] / m->shScale[k] + contactRate(m, m->shNode + 4 * k, 4, kNodeScaled);
                     if (l > lamT * 1.0000001) {
                         m->shScale[k] *= l / lamT;
                         changed = 1;
                     }
                 }
                 for (int k = 0; k < m->nbeam; ++k) {
-                    double l = m->bmLam[k] / m->bmScale[k] + contactRate(m, m->bmNode + 2 * k, 2, kNode);
+                    double l = m->bmLam[k] / m->bmScale[k] + contactRate(m, m->bmNode + 2 * k, 2, kNodeScaled);
                     if (l > lamT * 1.0000001) {
                         m->bmScale[k] *= l / lamT;
                         changed = 1;
@@ -851,6 +865,7 @@ static void setupTimeStep(wsModel *m)
     for (int e = 0; e < m->nsms; ++e) m->addedMass += m->smsMu[e] * (m->smsStart[e + 1] - m->smsStart[e]);
     if (m->addedMass < 0.0) m->addedMass = 0.0;
     wsFree(kNode);
+    wsFree(kNodeScaled);
     wsFree(kNodeSelective);
 }
 

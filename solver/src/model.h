@@ -4,12 +4,16 @@
 #include "material.h"
 #include "mesh.h"
 
+/* default CONTACT_FACTOR of *CONTROL (see setupTimeStep in model.c) */
+#define WS_CONTACT_FACTOR 24.0
+
 typedef struct wsControlDef {
     double settleTime, driveTime;  /* s */
     double damping, driveDamping;  /* 1/s, mass proportional */
     double dtTarget;               /* s, 0: none */
     double gravity;                /* m/s^2 along -z */
     double energyTol, safety;
+    double contactFactor;          /* CONTACT_FACTOR: times each contact spring counts in the stable step */
     long maxSteps;
     int selective;                 /* selective mass scaling (1) or conventional (0) */
     int massSolverCg;              /* MASS_SOLVER: 1 CG always, 0 AUTO (factor when it fits) */

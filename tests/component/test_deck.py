@@ -60,6 +60,10 @@ def test_deck_text_has_every_block():
     assert "HEIGHT=0.03, RADIUS=0.005" in deck  # the Table 6-1 step, its edge rounded
     maneuver = deck_text(settings, physical, "maneuver", "../../mesh/mesh.inp", info)
     assert "*OBSTACLE" not in maneuver and "VY=0.3" in maneuver and "STRAINS" not in maneuver
+    # the contact springs' count in the stable step: doubled where a node can touch two surfaces
+    assert "CONTACT_FACTOR=8.0" in deck and "CONTACT_FACTOR=4.0" in maneuver
+    wider = component_settings({"simulation": {"contact_factor": 24.0}})
+    assert "CONTACT_FACTOR=24.0" in deck_text(wider, physical, "maneuver", "../../mesh/mesh.inp", info)
 
 
 def test_graded_deck_has_one_material_per_layer():

@@ -13,19 +13,13 @@ import pytest
 from wsharness import box_mesh, isotropic
 
 
-# Penalty None: the solver's defaults (penalty and normal contact damping, whose dissipation
-# must then be in damping_energy); otherwise the setting DECK.md recommends for impacts
-# (p = 0.1 E_c / L_c; here E_c = 1 MPa, L_c = 0.0367 m mean edge) without contact damping,
-# i.e. a truly elastic impact.
-# The default penalty (10 E_c/L_c, set for the wheel's line contact) leaks about 4 % of the
-# energy at contact onset; a strict xfail keeps that documented limitation checked: the day
-# the balance holds, the test reports it (tests/solver/KNOWN_FAILURES.md has the numbers).
-DEFAULT_PENALTY_LEAK = pytest.mark.xfail(
-    strict=True, reason="default penalty: ~4 % energy error at impact onset (KNOWN_FAILURES.md)")
-
-
+# Penalty None: the solver's defaults (penalty 10 E_c / L_c, set for the wheel's line contact,
+# normal contact damping off, contact springs counted CONTACT_FACTOR = 24 times in the stable
+# step); otherwise the softer setting DECK.md suggests for impacts (p = 0.1 E_c / L_c; here
+# E_c = 1 MPa, L_c = 0.0367 m mean edge), without contact damping: in both, a truly elastic
+# impact.
 @pytest.mark.parametrize("penalty", [
-    pytest.param(None, id="default-penalty", marks=DEFAULT_PENALTY_LEAK),
+    pytest.param(None, id="default-penalty"),
     pytest.param(0.1 * 1.0e6 / ((0.1 / 3 + 0.1 / 3 + 0.05 / 2) / 3), id="impact-penalty"),
 ])
 @pytest.mark.parametrize("mu, vx", [(0.0, 0.0), (0.3, 0.5)], ids=["normal", "oblique-friction"])
@@ -43,6 +37,20 @@ def test_impact_conserves_energy(case, mu, vx, penalty):
         assert h["friction_energy"].iloc[-1] > 0
 
 
+def test_contact_factor_resolves_the_touch(case):
+    """CONTACT_FACTOR: how many times each contact spring counts in the stable step. On the
+    default penalty the block's step is set by its contact springs; at 4 (the solver's
+    former rule) the step is 2.4 times longer and the balance peaks at 4.3 %: a spring
+    switching on gains about (omega_c dt)^2 / 3 of what it takes up, and the short touch
+    excites the elements' fastest modes, whose energy the balance books at whole steps."""
+    coarse, _, _ = _impact(case, 0.0, 0.0, None, control=", CONTACT_FACTOR=4", name="factor4")
+    fine, _, _ = _impact(case, 0.0, 0.0, None, name="default")
+    ratio = coarse.summary()["dt_stable"] / fine.summary()["dt_stable"]
+    assert 1.5 < ratio <= np.sqrt(24 / 4) * (1 + 1e-9), f"stable step ratio {ratio:.3f}"
+    assert coarse.summary()["energy_error_max"] > 0.02
+    assert fine.summary()["energy_error_max"] < 0.01
+
+
 def test_energy_error_max_is_the_peak(case):
     """summary.json's energy_error_max: the largest balance error of any step relative to the
     run's energy scale; at least the largest at the history rows (a subset of the steps),
@@ -56,7 +64,7 @@ def test_energy_error_max_is_the_peak(case):
     assert summary["energy_error_max"] > 2 * summary["energy_error"], "the onset peak is larger than the final error"
 
 
-def _impact(case, mu, vx, penalty):
+def _impact(case, mu, vx, penalty, control="", name="case"):
     e, nu, rho = 1.0e6, 0.3, 500.0
     vz = -1.0
     gap = 0.002
@@ -70,10 +78,10 @@ def _impact(case, mu, vx, penalty):
         + f"*GROUND, Z=0.0, MU={mu:.17g}" + (f", PENALTY={penalty:.17g}, DAMPING_RATIO=0.0" if penalty else "")
         + "\n*CONTACT, NSET=ZMIN\n"
         + f"*INITIAL VELOCITY, NSET=ALL, VX={vx:.17g}, VZ={vz:.17g}\n"
-        + f"*CONTROL, SETTLE_TIME=0.0, DRIVE_TIME={duration:.17g}\n"
+        + f"*CONTROL, SETTLE_TIME=0.0, DRIVE_TIME={duration:.17g}{control}\n"
         + f"*OUTPUT, HISTORY_DT={duration / 500:.17g}\n"
     )
-    run = case(mesh, body)
+    run = case(mesh, body, name=name)
     h = run.history()
     ke0 = 0.5 * rho * 0.1 * 0.1 * 0.05 * (vx**2 + vz**2)
     assert h["kinetic_energy"].iloc[0] == pytest.approx(ke0, rel=1e-9)

@@ -72,6 +72,12 @@ def obstacle_position(geometry: dict, height: float, clearance: float) -> float:
     return reach + clearance
 
 
+def contact_factor(simulation: dict, scenario: dict) -> float:
+    """CONTACT_FACTOR of a scenario's deck: the configured factor, doubled with an obstacle
+    (a tread node can press on the ground and the step at once)."""
+    return simulation["contact_factor"] * (2.0 if scenario["obstacle_height"] > 0.0 else 1.0)
+
+
 def deck_text(
     settings: dict,
     physical: dict,
@@ -140,7 +146,8 @@ def deck_text(
         f"*CONTROL, SETTLE_TIME={_num(simulation['settle_time'])}, DRIVE_TIME={_num(motion['drive_time'])}, "
         f"DAMPING={_num(simulation['settle_damping'])}, DRIVE_DAMPING={_num(simulation['drive_damping'])}, "
         f"GRAVITY={_num(simulation['gravity'])}, ENERGY_TOL={_num(simulation['energy_tol'])}, "
-        f"MAX_STEPS={int(simulation['max_steps'])}"
+        f"MAX_STEPS={int(simulation['max_steps'])}, "
+        f"CONTACT_FACTOR={_num(contact_factor(simulation, scenario))}"
     )
     if simulation["dt"] > 0.0:
         control += f", DT={_num(simulation['dt'])}"

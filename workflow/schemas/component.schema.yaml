@@ -234,6 +234,19 @@ properties:
         minimum: 0
         description: Target time step for mass scaling (s); 0 = the stable step, no scaling.
         default: 0.0
+      contact_factor:
+        type: number
+        minimum: 2
+        maximum: 1000
+        description: >
+          Times each tread node's contact spring counts in the solver's stable step
+          (CONTACT_FACTOR of *CONTROL, solver/DECK.md), doubled in the obstacle scenario,
+          where a node can press on the ground and the step at once. The solver's own
+          default, 24, resolves impacts; the rolling wheel touches slowly: on
+          config/config.yaml 24 instead of 4 moves every objective by less than 0.4 % and
+          takes 2.3 (manoeuvre) and 1.7 (obstacle) times the steps. No effect on runs with
+          mass scaling (dt > 0), which count the springs 4 times (8 with the obstacle).
+        default: 4.0
       gravity:
         type: number
         minimum: 0
