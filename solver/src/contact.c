@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "la.h"
+#include "tie.h"
 
 typedef struct Face {
     int n[4];     /* sorted node indices: the key */
@@ -16,16 +17,6 @@ static int cmpFace(const void *a, const void *b)
     for (int k = 0; k < 4; ++k)
         if (x->n[k] != y->n[k]) return (x->n[k] > y->n[k]) - (x->n[k] < y->n[k]);
     return y->shell - x->shell; /* shells first */
-}
-
-static void sort4(int *v)
-{
-    for (int i = 1; i < 4; ++i)
-        for (int j = i; j > 0 && v[j - 1] > v[j]; --j) {
-            int t = v[j];
-            v[j] = v[j - 1];
-            v[j - 1] = t;
-        }
 }
 
 static double quadArea(const wsModel *m, const int *n)
@@ -165,7 +156,7 @@ wsStatus wsContact_Setup(wsModel *m)
             /* all hex faces are kept so that interior ones can be recognised */
             (void)all;
             x.shell = 0;
-            sort4(x.n);
+            wsSort4(x.n);
             if (nf == cap) f = wsRealloc(f, (size_t)(cap *= 2), sizeof(Face));
             f[nf++] = x;
         }
@@ -173,7 +164,7 @@ wsStatus wsContact_Setup(wsModel *m)
         Face x;
         for (int a = 0; a < 4; ++a) x.node[a] = x.n[a] = m->shNode[4 * s + a];
         x.shell = 1;
-        sort4(x.n);
+        wsSort4(x.n);
         if (nf == cap) f = wsRealloc(f, (size_t)(cap *= 2), sizeof(Face));
         f[nf++] = x;
     }
@@ -209,16 +200,26 @@ wsStatus wsContact_Setup(wsModel *m)
     /* penalty: pressure per penetration, from the elements touching contact nodes */
     double p = c->penalty;
     if (!(p > 0.0)) {
+        /* the solid under the contact nodes: theirs, or the faces tied ones ride on */
+        unsigned char *under = wsAlloc((size_t)m->nn, 1);
+        for (int q = 0; q < c->n; ++q) {
+            int i = c->node[q];
+            under[i] = 1;
+            if (wsTie_IsSlave(m, i))
+                for (int a = 0; a < 4; ++a)
+                    if (m->tie.w[4 * m->tie.slotOf[i] + a] > 0.0) under[m->tie.master[4 * m->tie.slotOf[i] + a]] = 1;
+        }
         double E = 0.0, L = 0.0;
         int nl = 0;
         for (int h = 0; h < m->nhex; ++h) {
             int touch = 0;
-            for (int a = 0; a < 8; ++a) touch |= slot[m->hexNode[8 * h + a]] >= 0;
+            for (int a = 0; a < 8; ++a) touch |= under[m->hexNode[8 * h + a]];
             if (!touch) continue;
             E = fmax(E, wsMaterial_MaxModulus(&m->mat[m->hexMat[h]]));
             L += m->hexLen[h];
             ++nl;
         }
+        wsFree(under);
         if (nl > 0) {
             p = 10.0 * E / (L / nl);
         } else {
@@ -339,10 +340,10 @@ void wsContact_SetDamping(wsModel *m)
 {
     /* c_n = 2 zeta sqrt(k m) with the node's translational mass */
     wsContact *c = &m->contact;
-    for (int q = 0; q < c->n; ++q) c->cn[q] = 2.0 * c->dampingRatio * sqrt(c->k[q] * m->mass[c->node[q]]);
+    for (int q = 0; q < c->n; ++q) c->cn[q] = 2.0 * c->dampingRatio * sqrt(c->k[q] * wsTie_OwnMass(m, c->node[q]));
     for (int e = 0; e < c->nface; ++e) {
         double mf = 0.0;
-        for (int a = 0; a < 4; ++a) mf += m->mass[c->faceNode[4 * e + a]];
+        for (int a = 0; a < 4; ++a) mf += wsTie_OwnMass(m, c->faceNode[4 * e + a]);
         c->faceCn[e] = 2.0 * c->dampingRatio * sqrt(c->faceK[e] * mf);
     }
 }

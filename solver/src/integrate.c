@@ -10,6 +10,7 @@
 #include "massfactor.h"
 #include "material.h"
 #include "shell4.h"
+#include "tie.h"
 
 struct wsWork {
     double *hexX, *hexF;          /* gathered coordinates, element forces (24 per) */
@@ -334,6 +335,7 @@ static void velocities(wsModel *m, wsWork *w, double dtv, double c)
         m->my[i] = m->miy[i] + w->mey[i];
         m->mz[i] = m->miz[i] + w->mez[i];
     }
+    wsTie_GatherForces(m);
     accelerations(m, w);
     int nn = m->nn;
     /* in the drive phase the damping acts on the motion relative to the hub's
@@ -341,7 +343,10 @@ static void velocities(wsModel *m, wsWork *w, double dtv, double c)
      * vibrations without dragging the rolling, sliding wheel */
     int relative = m->hub.present && wsModel_Phase(m, m->t) == 1 && c > 0.0;
     for (int i = 0; i < nn; ++i) {
-        if (!freeNode(m, i)) continue;
+        /* a tied slave's translation follows its face (wsTie_Velocities); its
+         * rotations are its own */
+        int slave = wsTie_IsSlave(m, i);
+        if (!freeNode(m, i) && !slave) continue;
         double h = dtv * phi, vr[3] = {0, 0, 0};
         if (relative) {
             double px = m->x[i] - m->hub.c[0], pz = m->z[i] - m->hub.c[2];
@@ -349,9 +354,11 @@ static void velocities(wsModel *m, wsWork *w, double dtv, double c)
             vr[1] = m->hub.v[1];
             vr[2] = m->hub.v[2] - m->hub.w * px;
         }
-        m->vx[i] = vr[0] + decay * (m->vx[i] - vr[0]) + h * w->acc[i];
-        m->vy[i] = vr[1] + decay * (m->vy[i] - vr[1]) + h * w->acc[nn + i];
-        m->vz[i] = vr[2] + decay * (m->vz[i] - vr[2]) + h * w->acc[2 * nn + i];
+        if (!slave) {
+            m->vx[i] = vr[0] + decay * (m->vx[i] - vr[0]) + h * w->acc[i];
+            m->vy[i] = vr[1] + decay * (m->vy[i] - vr[1]) + h * w->acc[nn + i];
+            m->vz[i] = vr[2] + decay * (m->vz[i] - vr[2]) + h * w->acc[2 * nn + i];
+        }
         if (m->hasRot[i] && m->jrot[i] > 0.0) {
             /* isotropic rotary inertia: J w' = M (no gyroscopic term) */
             double hj = dtv * phi / m->jrot[i], wr = relative ? m->hub.w : 0.0;
@@ -444,6 +451,7 @@ static void energies(wsModel *m, wsWork *w, double dtv, int first)
         m->rx[i] = m->ry[i] = m->rz[i] = 0.0;
         if (!m->active[i]) continue;
         double mi = m->mass[i];
+        int slave = wsTie_IsSlave(m, i);
         double vo[3] = {w->vox[i], w->voy[i], w->voz[i]}, vn[3] = {m->vx[i], m->vy[i], m->vz[i]};
         double f[3] = {m->fx[i], m->fy[i], m->fz[i]};
         double vm[3], vk[3];
@@ -462,7 +470,7 @@ static void energies(wsModel *m, wsWork *w, double dtv, int first)
             double g = mdv / dtv - f[k];
             int fixed = m->hubNode[i] || (m->fixMask[i] & (1 << k));
             if (fixed) r[k] = g;
-            else damp -= dw * g * vm[k];
+            else if (!slave) damp -= dw * g * vm[k]; /* a slave's force moved to its face */
         }
         m->rx[i] = r[0];
         m->ry[i] = r[1];
@@ -561,6 +569,7 @@ void wsModel_Move(wsModel *m)
 {
     double t0 = wsWallClock();
     positions(m, m->dt);
+    wsTie_Positions(m);
     m->prof.update += wsWallClock() - t0;
 }
 
@@ -586,6 +595,7 @@ wsStatus wsModel_Step(wsModel *m, wsWork *w)
     for (int k = 0; k < 3; ++k) w->hubVo[k] = m->hub.v[k];
     w->hubWo = m->hub.w;
     boundaryConditions(m, t, dt, dtv, lf, c);
+    wsTie_Velocities(m);
     double t3 = wsWallClock();
     m->hub.fz = 0.0;
     if (m->hub.present) {

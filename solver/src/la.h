@@ -17,6 +17,17 @@ static inline void wsCross3(const double a[3], const double b[3], double c[3])
 
 static inline double wsNorm3(const double a[3]) { return sqrt(wsDot3(a, a)); }
 
+/* Sort 4 integers ascending (the key of a quadrilateral face). */
+static inline void wsSort4(int v[4])
+{
+    for (int i = 1; i < 4; ++i)
+        for (int j = i; j > 0 && v[j - 1] > v[j]; --j) {
+            int t = v[j];
+            v[j] = v[j - 1];
+            v[j - 1] = t;
+        }
+}
+
 static inline int wsNormalize3(double a[3])
 {
     double n = wsNorm3(a);

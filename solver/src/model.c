@@ -8,6 +8,7 @@
 #include <strings.h>
 #include "beam2.h"
 #include "contact.h"
+#include "tie.h"
 #include "hex8.h"
 #include "la.h"
 #include "massfactor.h"
@@ -400,7 +401,7 @@ fail:
 static const char *const g_known[] = {"HEADING", "NODE", "ELEMENT", "ELSET", "NSET", "MATERIAL",
                                       "SOLID SECTION", "SHELL SECTION", "BEAM SECTION", "HUB",
                                       "GROUND", "OBSTACLE", "CONTACT", "CONTROL", "OUTPUT",
-                                      "BOUNDARY", "CLOAD", "INITIAL VELOCITY", NULL};
+                                      "BOUNDARY", "CLOAD", "INITIAL VELOCITY", "TIE", NULL};
 
 static wsStatus checkKeywords(const wsDeck *d)
 {
@@ -649,6 +650,8 @@ static void assembleMasses(wsModel *m, int physical)
             m->jrot[m->bmNode[2 * k + a]] += j;
         }
     }
+    /* a tied slave's translational mass belongs to its face's nodes */
+    wsTie_DistributeMass(m);
 }
 
 /* Largest k_i/m_i among an element's contact nodes (0 if none). */
@@ -657,15 +660,17 @@ static double contactRate(const wsModel *m, const int *nodes, int nen, const dou
     double r = 0.0;
     for (int a = 0; a < nen; ++a) {
         int i = nodes[a];
-        if (kNode[i] > 0.0 && m->mass[i] > 0.0) r = fmax(r, kNode[i] / m->mass[i]);
+        if (kNode[i] > 0.0 && wsTie_IsSlave(m, i)) r = fmax(r, kNode[i] * wsTie_InverseMass(m, i));
+        else if (kNode[i] > 0.0 && m->mass[i] > 0.0) r = fmax(r, kNode[i] / m->mass[i]);
     }
     return r;
 }
 
 static int allFree(const wsModel *m, const int *nodes, int nen)
 {
+    /* a tied slave's mass goes to its face as a lumped mass: no selective part */
     for (int a = 0; a < nen; ++a)
-        if (m->hubNode[nodes[a]] || m->fixMask[nodes[a]]) return 0;
+        if (m->hubNode[nodes[a]] || m->fixMask[nodes[a]] || wsTie_IsSlave(m, nodes[a])) return 0;
     return 1;
 }
 
@@ -794,6 +799,9 @@ static void setupTimeStep(wsModel *m)
         kNodeScaled[m->contact.node[c]] = 4.0 * factor * m->contact.k[c];
         kNodeSelective[m->contact.node[c]] = factor * m->contact.k[c];
     }
+    wsTie_AddSprings(m, kNode);
+    wsTie_AddSprings(m, kNodeScaled);
+    wsTie_AddSprings(m, kNodeSelective);
     double safety = m->control.safety;
     assembleMasses(m, 1);
     for (int i = 0; i < m->nn; ++i) {
@@ -962,11 +970,12 @@ wsStatus wsModel_Build(wsModel *m, wsError *err)
         s = wsDeck_Error(d, 0, 1, "the deck has no elements");
         goto done;
     }
+    if ((s = wsTie_Setup(m))) goto done;
     if ((s = setupHexes(m, sec, secOf))) goto done;
     if ((s = setupShells(m, sec, secOf))) goto done;
     if ((s = setupBeams(m, sec, secOf))) goto done;
     assembleMasses(m, 1);
-    for (int i = 0; i < m->nn; ++i) m->active[i] = m->mass[i] > 0.0;
+    for (int i = 0; i < m->nn; ++i) m->active[i] = m->mass[i] > 0.0 || wsTie_IsSlave(m, i);
     if (m->hub.present) {
         const wsSet *set = &m->mesh.sets[m->hub.set];
         for (int q = 0; q < set->n; ++q) {

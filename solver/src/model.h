@@ -83,6 +83,17 @@ typedef struct wsContact {
     double force[3];  /* total force of ground and step on the body (N) */
 } wsContact;
 
+/* Nodes tied to the boundary faces of hexahedra (*TIE): each slave node moves
+ * as the bilinear interpolation of a face's four nodes (tie.c). */
+typedef struct wsTie {
+    int n;          /* tied (slave) nodes */
+    int *node;      /* slave node indices */
+    int *master;    /* 4 per slave: the face's nodes */
+    double *w;      /* 4 per slave: bilinear weights at the slave's point (sum 1) */
+    int *slotOf;    /* per node: its slave slot, -1 if not tied */
+    double *mass;   /* per slave: its own translational mass, moved to the face */
+} wsTie;
+
 typedef struct wsProfile {
     double gather, kernel, scatter, contact, accel, bc, update, output, total;
 } wsProfile;
@@ -137,6 +148,7 @@ struct wsModel {
 
     wsHub hub;
     wsContact contact;
+    wsTie tie;
     int nbc, nload;
     wsBoundary *bc;
     wsLoad *load;

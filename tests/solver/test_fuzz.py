@@ -16,7 +16,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-from wsharness import Mesh, box_mesh, cpu_count, isotropic, orthotropic
+from wsharness import Mesh, box_mesh, cpu_count, isotropic, orthotropic, tied_plate_bar
 from wheel_model import scenario_deck, wheel_mesh
 
 N_CASES = 1000
@@ -61,6 +61,25 @@ def _shell_beam_case():
     return mesh, body
 
 
+def _tied_case():
+    """A shell layer tied to a hex bar, pressed on the ground."""
+    mesh = tied_plate_bar(bottom=True)
+    body = "\n".join([
+        isotropic("SOFT", 1e6, 0.3, 500.0).strip(),
+        isotropic("SKIN", 1e8, 0.3, 500.0).strip(),
+        "*SOLID SECTION, ELSET=BAR, MATERIAL=SOFT",
+        "*SHELL SECTION, ELSET=PLATE, MATERIAL=SKIN, THICKNESS=0.001",
+        "*TIE, NSET=PLATE_NODES, ELSET=BAR, TOLERANCE=0.001",
+        "*GROUND, Z=0.0, MU=0.3",
+        "*CONTACT, NSET=PLATE_NODES",
+        "*CLOAD, NSET=XMAX, DOF=3, FORCE=-1.0, RAMP=0.001",
+        "*INITIAL VELOCITY, NSET=ALL, VX=0.1",
+        "*CONTROL, SETTLE_TIME=0.002, DRIVE_TIME=0.002, DAMPING=10.0, GRAVITY=9.81, MAX_STEPS=20000",
+        "*OUTPUT, HISTORY_DT=0.0005, NODES=YES, WATCH=XMAX",
+    ])
+    return mesh, body
+
+
 def _wheel_case():
     """A tiny wheel through the obstacle scenario (the campaign's deck shape)."""
     wheel = wheel_mesh(n_radial=1, n_circ=12, n_axial=1)
@@ -78,7 +97,8 @@ REPLACEMENTS = ["1e308", "-1e308", "1e-308", "-1", "0", "nan", "inf", "-inf", "1
 KEYWORDS = ["*FROB", "*NODE", "*ELEMENT, TYPE=C3D8", "*ELEMENT, TYPE=S4R", "*ELEMENT, TYPE=B31",
             "*NSET, NSET=X, GENERATE", "*ELSET, ELSET=SOLID, GENERATE", "*MATERIAL, NAME=Q, TYPE=ISOTROPIC",
             "*HUB, NSET=ALL", "*INCLUDE, INPUT=missing.inp", "*INCLUDE, INPUT=deck.inp", "*INCLUDE, INPUT=mesh.inp",
-            "*", "**", "*OUTPUT, FRAMES=1000", "*CONTROL, SETTLE_TIME=1e9", "*BOUNDARY, NSET=ALL, DOFS=0"]
+            "*", "**", "*OUTPUT, FRAMES=1000", "*CONTROL, SETTLE_TIME=1e9", "*BOUNDARY, NSET=ALL, DOFS=0",
+            "*TIE, NSET=ALL, ELSET=SOLID", "*TIE, NSET=PLATE_NODES, ELSET=PLATE", "*TIE, NSET=ZMIN, ELSET=BAR, TOLERANCE=1e9"]
 
 
 def _mutate(text, rng):
@@ -174,7 +194,7 @@ def _problem(returncode, stderr):
 
 def test_fuzzed_decks_fail_cleanly(wheelsim_asan, tmp_path):
     rng = np.random.default_rng(20261212)
-    bases = [_solid_case(), _shell_beam_case(), _wheel_case()]
+    bases = [_solid_case(), _shell_beam_case(), _tied_case(), _wheel_case()]
     folders = [_prepare(tmp_path, i, rng, bases) for i in range(N_CASES)]
     # Both base decks must be valid, so the mutations start from runs that succeed.
     for i, (mesh, body) in enumerate(bases):

@@ -2,7 +2,7 @@
 
 A hexahedral annulus between the hub diameter D_h and the wheel diameter D_w, of width b_w
 along the axle, with 4-node shells on its outer surface for the steel tread band (sharing
-the tread nodes). The axle is along y, the hub centre is at (0, y_c, D_w / 2) so that the
+the tread nodes, or on nodes of their own to be tied to the core). The axle is along y, the hub centre is at (0, y_c, D_w / 2) so that the
 lowest tread node touches the ground plane z = 0. Node sets: ``HUB`` (inner surface),
 ``TREAD`` (outer surface); element sets: ``WHEEL`` (hexahedra), ``BAND`` (shells).
 
@@ -45,7 +45,8 @@ class WheelMesh:
     n_shell: int
 
 
-def wheel_mesh(d_wheel=0.61, width=0.254, d_hub=0.3, n_radial=2, n_circ=72, n_axial=6, radial_ratio=1.0, circ_bias=0.0):
+def wheel_mesh(d_wheel=0.61, width=0.254, d_hub=0.3, n_radial=2, n_circ=72, n_axial=6, radial_ratio=1.0, circ_bias=0.0,
+               band_axial=None):
     """Build the structured wheel annulus.
 
     Parameters
@@ -61,6 +62,11 @@ def wheel_mesh(d_wheel=0.61, width=0.254, d_hub=0.3, n_radial=2, n_circ=72, n_ax
     circ_bias : float
         0 <= a < 1: node angles theta = 2 pi s - a sin(2 pi s) for uniform s, so the spacing
         at the bottom (theta = 0, the contact) is (1 - a) times the uniform one.
+    band_axial : int, optional
+        None: the band shells share the core's tread nodes. Otherwise the band has nodes of
+        its own, ``band_axial`` divisions across the width at the core's angles and radius,
+        in the node set ``BAND_NODES``, to be tied to the core (``*TIE, NSET=BAND_NODES,
+        ELSET=WHEEL``); ``TREAD`` is then the band's nodes.
 
     Returns
     -------
@@ -113,12 +119,32 @@ def wheel_mesh(d_wheel=0.61, width=0.254, d_hub=0.3, n_radial=2, n_circ=72, n_ax
     _check_positive_jacobian(points, hexes)
     hub = np.array(sorted(node(i_t, 0, i_y) for i_t in range(n_circ) for i_y in range(n_axial + 1)))
     tread = np.array(sorted(node(i_t, n_radial, i_y) for i_t in range(n_circ) for i_y in range(n_axial + 1)))
+    point_sets = {"HUB": hub}
+    if band_axial is None:
+        point_sets["TREAD"] = tread
+    else:
+        if band_axial < 1:
+            raise ValueError("wheel_mesh: need band_axial >= 1")
+        first = len(points)
+        band_ys = np.linspace(-width / 2, width / 2, band_axial + 1)
+
+        def band_node(i_t, i_y):
+            return first + (i_t % n_circ) * (band_axial + 1) + i_y
+
+        band_points = [centre + [r_wheel * np.sin(t), y, -r_wheel * np.cos(t)] for t in thetas for y in band_ys]
+        points = np.vstack([points, band_points])
+        quads = np.array(
+            [[band_node(i_t, i_y), band_node(i_t, i_y + 1), band_node(i_t + 1, i_y + 1), band_node(i_t + 1, i_y)]
+             for i_t in range(n_circ) for i_y in range(band_axial)],
+            dtype=np.int64,
+        )
+        point_sets["BAND_NODES"] = point_sets["TREAD"] = np.arange(first, len(points))
     mesh = meshio.Mesh(
         points,
         [("hexahedron", hexes), ("quad", quads)],
         cell_sets={"WHEEL": [np.arange(len(hexes)), np.array([], dtype=np.int64)],
                    "BAND": [np.array([], dtype=np.int64), np.arange(len(quads))]},
-        point_sets={"HUB": hub, "TREAD": tread},
+        point_sets=point_sets,
     )
     quad_pts = points[quads]
     tread_area = 0.5 * np.linalg.norm(

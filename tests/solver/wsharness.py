@@ -125,6 +125,34 @@ def box_mesh(n=(2, 2, 2), size=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), elset="S
     return Mesh(points, [("hexahedron", hexes)], {elset: [np.arange(len(hexes))]}, sets)
 
 
+def tied_plate_bar(n_shell=(4, 4), size=(0.1, 0.04, 0.02), n_hex=(2, 2, 1), bottom=False):
+    """A hex bar (element set BAR) with a shell layer (PLATE) on its top face (z = size z;
+    bottom: z = 0), on nodes of its own (PLATE_NODES), to be tied with
+    ``*TIE, NSET=PLATE_NODES, ELSET=BAR``; node sets ALL and the bar's XMIN, XMAX."""
+    points, hexes, _ = box_grid(n_hex, size)
+    first = len(points)
+    xs = np.linspace(0.0, size[0], n_shell[0] + 1)
+    ys = np.linspace(0.0, size[1], n_shell[1] + 1)
+    plate = np.array([[x, y, 0.0 if bottom else size[2]] for y in ys for x in xs])
+
+    def p(i, j):
+        return first + j * (n_shell[0] + 1) + i
+
+    quads = np.array([[p(i, j), p(i + 1, j), p(i + 1, j + 1), p(i, j + 1)]
+                      for j in range(n_shell[1]) for i in range(n_shell[0])], dtype=np.int64)
+    points = np.vstack([points, plate])
+    tol = 1e-9
+    solid = np.arange(first)
+    sets = {
+        "ALL": np.arange(len(points)),
+        "PLATE_NODES": np.arange(first, len(points)),
+        "XMIN": solid[np.abs(points[solid, 0]) < tol],
+        "XMAX": solid[np.abs(points[solid, 0] - size[0]) < tol],
+    }
+    return Mesh(points, [("hexahedron", hexes), ("quad", quads)],
+                {"BAR": [np.arange(len(hexes)), []], "PLATE": [[], np.arange(len(quads))]}, sets)
+
+
 def tributary_areas(mesh, face_set, axis=2):
     """Contact tributary area (m^2) of each node of a flat box face normal to ``axis``: a quarter
     of every hexahedron face whose four nodes are in ``face_set`` (0-based node -> area)."""
