@@ -205,7 +205,9 @@ static void externalForces(wsModel *m, wsWork *w, double t)
 static int freeNode(const wsModel *m, int i) { return m->active[i] && !m->hubNode[i] && m->mass[i] > 0.0; }
 
 /* y = M x on the nodes of the selectively scaled elements (local numbering,
- * 3 per node): lumped part plus mu_e (x_a - mean_e x) for every element. */
+ * 3 per node): lumped part plus, for every element, mu_e sum_a w_al (x_a -
+ * mean_e x) at each local node l of its points x_a = sum_l w_al x_l (one
+ * weight 1 for a node of its own, a tied node's face weights). */
 static void massApply(const wsModel *m, const double *x, double *y)
 {
     int ns = m->nsmsNodes;
@@ -215,22 +217,52 @@ static void massApply(const wsModel *m, const double *x, double *y)
         y[3 * j + 1] = mj * x[3 * j + 1];
         y[3 * j + 2] = mj * x[3 * j + 2];
     }
+    double xp[3 * 8];
     for (int e = 0; e < m->nsms; ++e) {
         int a0 = m->smsStart[e], a1 = m->smsStart[e + 1];
         double mu = m->smsMu[e], inv = 1.0 / (double)(a1 - a0);
         double mean[3] = {0, 0, 0};
         for (int a = a0; a < a1; ++a) {
-            const double *xa = x + 3 * m->smsLocal[a];
-            mean[0] += xa[0];
-            mean[1] += xa[1];
-            mean[2] += xa[2];
+            double *p = xp + 3 * (a - a0);
+            int r0 = m->smsPairStart[a], r1 = m->smsPairStart[a + 1];
+            const double *x0 = x + 3 * m->smsPairLocal[r0];
+            if (r1 - r0 == 1) {
+                p[0] = x0[0];
+                p[1] = x0[1];
+                p[2] = x0[2];
+            } else {
+                p[0] = p[1] = p[2] = 0.0;
+                for (int r = r0; r < r1; ++r) {
+                    const double *xl = x + 3 * m->smsPairLocal[r];
+                    double w = m->smsPairW[r];
+                    p[0] += w * xl[0];
+                    p[1] += w * xl[1];
+                    p[2] += w * xl[2];
+                }
+            }
+            mean[0] += p[0];
+            mean[1] += p[1];
+            mean[2] += p[2];
         }
         for (int k = 0; k < 3; ++k) mean[k] *= inv;
         for (int a = a0; a < a1; ++a) {
-            int l = 3 * m->smsLocal[a];
-            y[l] += mu * (x[l] - mean[0]);
-            y[l + 1] += mu * (x[l + 1] - mean[1]);
-            y[l + 2] += mu * (x[l + 2] - mean[2]);
+            const double *p = xp + 3 * (a - a0);
+            double d[3] = {mu * (p[0] - mean[0]), mu * (p[1] - mean[1]), mu * (p[2] - mean[2])};
+            int r0 = m->smsPairStart[a], r1 = m->smsPairStart[a + 1];
+            if (r1 - r0 == 1) {
+                int l = 3 * m->smsPairLocal[r0];
+                y[l] += d[0];
+                y[l + 1] += d[1];
+                y[l + 2] += d[2];
+                continue;
+            }
+            for (int r = r0; r < r1; ++r) {
+                int l = 3 * m->smsPairLocal[r];
+                double w = m->smsPairW[r];
+                y[l] += w * d[0];
+                y[l + 1] += w * d[1];
+                y[l + 2] += w * d[2];
+            }
         }
     }
 }
@@ -432,12 +464,12 @@ static void energies(wsModel *m, wsWork *w, double dtv, int first)
             int a0 = m->smsStart[e], a1 = m->smsStart[e + 1];
             double mean[3] = {0, 0, 0}, sum = 0.0;
             for (int a = a0; a < a1; ++a) {
-                int i = m->smsGlobal[m->smsLocal[a]];
+                int i = m->smsPointNode[a];
                 double v[3] = {m->vx[i], m->vy[i], m->vz[i]}, vo[3] = {w->vox[i], w->voy[i], w->voz[i]};
                 for (int k = 0; k < 3; ++k) mean[k] += (first ? vo[k] : 0.5 * (vo[k] + v[k])) / (a1 - a0);
             }
             for (int a = a0; a < a1; ++a) {
-                int i = m->smsGlobal[m->smsLocal[a]];
+                int i = m->smsPointNode[a];
                 double v[3] = {m->vx[i], m->vy[i], m->vz[i]}, vo[3] = {w->vox[i], w->voy[i], w->voz[i]};
                 for (int k = 0; k < 3; ++k) {
                     double d = (first ? vo[k] : 0.5 * (vo[k] + v[k])) - mean[k];

@@ -166,13 +166,14 @@ static void rcm(int n, const int *as, const int *adj, int *perm)
     wsFree(byDeg);
 }
 
-wsMassFactor *wsMassFactor_Build(int n, const double *mass, int ne, const int *start, const int *local,
+wsMassFactor *wsMassFactor_Build(int n, const double *mass, int ne, const int *start, const int *pairStart,
+                                 const int *pairLocal, const double *pairW, const int *nodeStart, const int *nodeList,
                                  const double *mu, double maxEntries, wsMassFactorStatus *status)
 {
     *status = ws_mfOk;
     if (n <= 0) return NULL;
     int *as, *adj;
-    buildGraph(n, ne, start, local, &as, &adj);
+    buildGraph(n, ne, nodeStart, nodeList, &as, &adj);
     wsMassFactor *f = wsAlloc(1, sizeof(wsMassFactor));
     f->n = n;
     f->perm = wsAlloc((size_t)n, sizeof(int));
@@ -201,20 +202,22 @@ wsMassFactor *wsMassFactor_Build(int n, const double *mass, int ne, const int *s
         return NULL;
     }
     double *L = f->L = wsAlloc((size_t)total, sizeof(double));
-    /* assemble the lower triangle: element e adds mu_e (delta_st - 1/n_e) to
-     * every pair of its node slots (s, t) */
+    /* assemble the lower triangle: element e adds mu_e (delta_st - 1/n_e)
+     * w_s w_t to the local nodes of every pair of its points (s, t) */
     for (int i = 0; i < n; ++i) L[f->off[i] + i] = mass[f->perm[i]];
     for (int e = 0; e < ne; ++e) {
         int a0 = start[e], a1 = start[e + 1];
         double c = mu[e] / (double)(a1 - a0);
-        for (int s = a0; s < a1; ++s) {
-            int p = iperm[local[s]];
-            for (int t = a0; t < a1; ++t) {
-                int q = iperm[local[t]];
-                if (q > p) continue;
-                L[f->off[p] + q] += (s == t ? mu[e] : 0.0) - c;
+        for (int s = a0; s < a1; ++s)
+            for (int r = pairStart[s]; r < pairStart[s + 1]; ++r) {
+                int p = iperm[pairLocal[r]];
+                for (int t = a0; t < a1; ++t)
+                    for (int u = pairStart[t]; u < pairStart[t + 1]; ++u) {
+                        int q = iperm[pairLocal[u]];
+                        if (q > p) continue;
+                        L[f->off[p] + q] += pairW[r] * pairW[u] * ((s == t ? mu[e] : 0.0) - c);
+                    }
             }
-        }
     }
     wsFree(iperm);
     /* row-oriented envelope Cholesky */

@@ -668,9 +668,8 @@ static double contactRate(const wsModel *m, const int *nodes, int nen, const dou
 
 static int allFree(const wsModel *m, const int *nodes, int nen)
 {
-    /* a tied slave's mass goes to its face as a lumped mass: no selective part */
     for (int a = 0; a < nen; ++a)
-        if (m->hubNode[nodes[a]] || m->fixMask[nodes[a]] || wsTie_IsSlave(m, nodes[a])) return 0;
+        if (m->hubNode[nodes[a]] || m->fixMask[nodes[a]]) return 0;
     return 1;
 }
 
@@ -714,20 +713,35 @@ static void selectElements(wsModel *m, const double *kNode, double lamT)
     }
 }
 
+/* Local DOF number of global node i in the selective system (new if unseen). */
+static int smsLocalOf(wsModel *m, int i, int *ns)
+{
+    if (m->smsOf[i] < 0) {
+        m->smsOf[i] = *ns;
+        m->smsGlobal[(*ns)++] = i;
+    }
+    return m->smsOf[i];
+}
+
 static void buildSelective(wsModel *m)
 {
-    int n = 0, nodes = 0;
-    for (int h = 0; h < m->nhex; ++h) if (m->hexSms[h]) ++n, nodes += 8;
-    for (int k = 0; k < m->nshell; ++k) if (m->shSms[k]) ++n, nodes += 4;
-    for (int k = 0; k < m->nbeam; ++k) if (m->bmSms[k]) ++n, nodes += 2;
+    int n = 0, points = 0;
+    for (int h = 0; h < m->nhex; ++h) if (m->hexSms[h]) ++n, points += 8;
+    for (int k = 0; k < m->nshell; ++k) if (m->shSms[k]) ++n, points += 4;
+    for (int k = 0; k < m->nbeam; ++k) if (m->bmSms[k]) ++n, points += 2;
     m->nsms = n;
     m->smsStart = wsAlloc((size_t)n + 1, sizeof(int));
-    m->smsLocal = wsAlloc((size_t)nodes, sizeof(int));
+    m->smsPointNode = wsAlloc((size_t)points + 1, sizeof(int));
+    m->smsPairStart = wsAlloc((size_t)points + 1, sizeof(int));
+    m->smsPairLocal = wsAlloc((size_t)4 * points + 1, sizeof(int));
+    m->smsPairW = wsAlloc((size_t)4 * points + 1, sizeof(double));
+    m->smsNodeStart = wsAlloc((size_t)n + 1, sizeof(int));
+    m->smsNodeList = wsAlloc((size_t)4 * points + 1, sizeof(int));
     m->smsMu = wsAlloc((size_t)n, sizeof(double));
     m->smsOf = wsAlloc((size_t)m->nn, sizeof(int));
     m->smsGlobal = wsAlloc((size_t)m->nn, sizeof(int));
     for (int i = 0; i < m->nn; ++i) m->smsOf[i] = -1;
-    int e = 0, q = 0;
+    int e = 0, a = 0, q = 0, nl = 0;
     struct {
         int n, nen;
         const int *node;
@@ -740,26 +754,60 @@ static void buildSelective(wsModel *m)
     for (int f = 0; f < 3; ++f)
         for (int k = 0; k < fam[f].n; ++k) {
             if (!fam[f].flag[k]) continue;
-            m->smsStart[e] = q;
-            for (int a = 0; a < fam[f].nen; ++a) {
-                int i = fam[f].node[fam[f].nen * k + a];
-                if (m->smsOf[i] < 0) {
-                    m->smsOf[i] = ns;
-                    m->smsGlobal[ns++] = i;
+            m->smsStart[e] = a;
+            m->smsNodeStart[e] = nl;
+            for (int b = 0; b < fam[f].nen; ++b) {
+                int i = fam[f].node[fam[f].nen * k + b];
+                m->smsPointNode[a] = i;
+                m->smsPairStart[a++] = q;
+                if (wsTie_IsSlave(m, i)) {
+                    /* a tied node is the bilinear sum of its face's nodes */
+                    int t = m->tie.slotOf[i];
+                    for (int c = 0; c < 4; ++c) {
+                        if (!(m->tie.w[4 * t + c] > 0.0)) continue;
+                        m->smsPairLocal[q] = smsLocalOf(m, m->tie.master[4 * t + c], &ns);
+                        m->smsPairW[q++] = m->tie.w[4 * t + c];
+                    }
+                } else {
+                    m->smsPairLocal[q] = smsLocalOf(m, i, &ns);
+                    m->smsPairW[q++] = 1.0;
                 }
-                m->smsLocal[q++] = m->smsOf[i];
+            }
+            /* the element's distinct local nodes */
+            for (int r = m->smsPairStart[m->smsStart[e]]; r < q; ++r) {
+                int l = m->smsPairLocal[r], seen = 0;
+                for (int u = m->smsNodeStart[e]; u < nl; ++u) seen |= m->smsNodeList[u] == l;
+                if (!seen) m->smsNodeList[nl++] = l;
             }
             m->smsMu[e++] = (fam[f].scale[k] - 1.0) * fam[f].mass[k] / fam[f].nen;
         }
-    m->smsStart[e] = q;
+    m->smsStart[e] = a;
+    m->smsPairStart[a] = q;
+    m->smsNodeStart[e] = nl;
     m->nsmsNodes = ns;
     m->smsMass = wsAlloc((size_t)ns, sizeof(double));
     m->smsDiag = wsAlloc((size_t)ns, sizeof(double));
     for (int j = 0; j < ns; ++j) m->smsMass[j] = m->smsDiag[j] = m->mass[m->smsGlobal[j]];
+    /* diagonal of mu_e [sum_a x_a^2 - (sum_a x_a)^2 / n], x_a = sum w x_l:
+     * mu_e [sum_a w_al^2 - (sum_a w_al)^2 / n] */
+    double *wsum = wsAlloc((size_t)(ns > 0 ? ns : 1), sizeof(double));
+    double *wsq = wsAlloc((size_t)(ns > 0 ? ns : 1), sizeof(double));
     for (int k = 0; k < n; ++k) {
         int nen = m->smsStart[k + 1] - m->smsStart[k];
-        for (int a = m->smsStart[k]; a < m->smsStart[k + 1]; ++a) m->smsDiag[m->smsLocal[a]] += m->smsMu[k] * (1.0 - 1.0 / nen);
+        for (int b = m->smsStart[k]; b < m->smsStart[k + 1]; ++b)
+            for (int r = m->smsPairStart[b]; r < m->smsPairStart[b + 1]; ++r) {
+                double w = m->smsPairW[r];
+                wsq[m->smsPairLocal[r]] += w * w;
+                wsum[m->smsPairLocal[r]] += w;
+            }
+        for (int u = m->smsNodeStart[k]; u < m->smsNodeStart[k + 1]; ++u) {
+            int l = m->smsNodeList[u];
+            m->smsDiag[l] += m->smsMu[k] * (wsq[l] - wsum[l] * wsum[l] / nen);
+            wsq[l] = wsum[l] = 0.0;
+        }
     }
+    wsFree(wsum);
+    wsFree(wsq);
 }
 
 /* The selective mass matrix is constant: factor it once (envelope Cholesky in
@@ -771,7 +819,8 @@ static void setupMassSolver(wsModel *m)
     m->massFactor = NULL;
     if (m->nsms == 0 || m->control.massSolverCg) return;
     wsMassFactorStatus st;
-    m->massFactor = wsMassFactor_Build(m->nsmsNodes, m->smsMass, m->nsms, m->smsStart, m->smsLocal, m->smsMu, 3e7, &st);
+    m->massFactor = wsMassFactor_Build(m->nsmsNodes, m->smsMass, m->nsms, m->smsStart, m->smsPairStart, m->smsPairLocal,
+                                       m->smsPairW, m->smsNodeStart, m->smsNodeList, m->smsMu, 3e7, &st);
 }
 
 /* Stable step and mass scaling (see DECK.md: element eigenvalue bound plus the

@@ -156,10 +156,16 @@ struct wsModel {
     wsOutputDef output;
 
     /* selective mass scaling: element e adds mu_e (I - 1 1^T / n) to the
-     * translational mass of its n nodes (no inertia added to rigid motion) */
+     * translational mass of its n nodes (no inertia added to rigid motion).
+     * Its nodes are points a = smsStart[e] .. smsStart[e+1]-1, each a weighted
+     * sum of local DOF nodes, pairs smsPairStart[a] .. smsPairStart[a+1]-1 (one
+     * pair of weight 1 for a node of its own; a tied slave's face nodes) */
     unsigned char *hexSms, *shSms, *bmSms;
     int nsms, nsmsNodes;
-    int *smsStart, *smsLocal;  /* element -> local node numbers */
+    int *smsStart, *smsPointNode;   /* element -> points; point -> its global node */
+    int *smsPairStart, *smsPairLocal;
+    double *smsPairW;
+    int *smsNodeStart, *smsNodeList; /* element -> its distinct local nodes (the matrix graph) */
     int *smsGlobal, *smsOf;    /* local -> global node, global -> local (-1) */
     double *smsMu;
     double *smsMass, *smsDiag; /* lumped mass, Jacobi preconditioner (local) */

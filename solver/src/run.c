@@ -53,7 +53,7 @@ void wsDestroyModel(wsModel *m)
                  m->shMass, m->shLam, m->shScale, m->shEnergy, m->shLen, m->bmElem, m->bmNode, m->bmMat,
                  m->bmK, m->bmE0, m->bmL0, m->bmArea, m->bmMass, m->bmLam, m->bmScale, m->bmEnergy, m->bc,
                  m->load, m->contact.node, m->contact.area, m->contact.k, m->contact.sg, m->contact.so,
-                 m->contact.fn, m->contact.cn, m->contact.fd, m->contact.ft, m->contact.faceNode, m->contact.faceSlot, m->contact.faceSign, m->contact.faceK, m->contact.faceCn, m->contact.se, m->contact.faceNext, m->contact.faceOn, m->contact.faceGap, m->tie.node, m->tie.master, m->tie.w, m->tie.slotOf, m->tie.mass, m->hexSms, m->shSms, m->bmSms, m->smsStart, m->smsLocal, m->smsGlobal, m->smsOf, m->smsMu, m->smsMass, m->smsDiag};
+                 m->contact.fn, m->contact.cn, m->contact.fd, m->contact.ft, m->contact.faceNode, m->contact.faceSlot, m->contact.faceSign, m->contact.faceK, m->contact.faceCn, m->contact.se, m->contact.faceNext, m->contact.faceOn, m->contact.faceGap, m->tie.node, m->tie.master, m->tie.w, m->tie.slotOf, m->tie.mass, m->hexSms, m->shSms, m->bmSms, m->smsStart, m->smsPointNode, m->smsPairStart, m->smsPairLocal, m->smsPairW, m->smsNodeStart, m->smsNodeList, m->smsGlobal, m->smsOf, m->smsMu, m->smsMass, m->smsDiag};
     for (size_t i = 0; i < sizeof p / sizeof p[0]; ++i) wsFree(p[i]);
     wsFree(m);
 }

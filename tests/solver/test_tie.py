@@ -18,30 +18,39 @@ from wsharness import isotropic, run_wheelsim, tied_plate_bar, write_case
 from wheel_model import wheel_mesh
 
 
+def _wheel_body(tied, control, motion="OMEGA=0.0, VX=0.0"):
+    """Deck body of the coarse banded wheel (hub load 200 N, a 0.5 mm steel band)."""
+    lines = [
+        isotropic("CORE", 2.0e6, 0.3, 20.0).strip(),
+        isotropic("STEEL", 1.93e11, 0.29, 7900.0).strip(),
+        "*SOLID SECTION, ELSET=WHEEL, MATERIAL=CORE",
+        "*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL, THICKNESS=0.0005",
+        f"*HUB, NSET=HUB, MASS=1.0, LOAD=200.0, {motion}, VY=0.0, RAMP=0.01",
+        "*GROUND, Z=0.0, MU=0.3",
+        "*CONTACT, NSET=TREAD",
+        f"*CONTROL, {control}",
+        "*OUTPUT, HISTORY_DT=0.0005",
+    ] + (["*TIE, NSET=BAND_NODES, ELSET=WHEEL"] if tied else [])
+    return "\n".join(lines) + "\n"
+
+
+def _rolling_body(tied, solver="AUTO"):
+    """Settled and driven over the ground with the band's mass scaled selectively (DT far
+    above the band's stable step)."""
+    control = f"SETTLE_TIME=0.05, DRIVE_TIME=0.05, DAMPING=100.0, DRIVE_DAMPING=75, DT=5e-5, MASS_SOLVER={solver}"
+    return _wheel_body(tied, control, motion="OMEGA=0.29, VX=0.1")
+
+
 def test_tied_band_at_the_core_nodes_is_the_shared_band(case):
     """The coarse banded wheel settling under its hub load, at one fixed step: the tie
     reproduces the shared nodes (weights 1 at the corners) to rounding."""
-
-    def body(dt, tied):
-        lines = [
-            isotropic("CORE", 2.0e6, 0.3, 20.0).strip(),
-            isotropic("STEEL", 1.93e11, 0.29, 7900.0).strip(),
-            "*SOLID SECTION, ELSET=WHEEL, MATERIAL=CORE",
-            "*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL, THICKNESS=0.0005",
-            "*HUB, NSET=HUB, MASS=1.0, LOAD=200.0, OMEGA=0.0, VX=0.0, VY=0.0, RAMP=0.01",
-            "*GROUND, Z=0.0, MU=0.3",
-            "*CONTACT, NSET=TREAD",
-            "*CONTROL, SETTLE_TIME=0.02, DRIVE_TIME=0.0, DAMPING=100.0" + (f", DT={dt:.17g}" if dt else ""),
-            "*OUTPUT, HISTORY_DT=0.0005",
-        ] + (["*TIE, NSET=BAND_NODES, ELSET=WHEEL"] if tied else [])
-        return "\n".join(lines) + "\n"
-
+    settle = "SETTLE_TIME=0.02, DRIVE_TIME=0.0, DAMPING=100.0"
     shared_mesh = wheel_mesh(n_radial=2, n_circ=48, n_axial=4).mesh
     tied_mesh = wheel_mesh(n_radial=2, n_circ=48, n_axial=4, band_axial=4).mesh
-    probe = case(tied_mesh, body(None, True), name="probe")
+    probe = case(tied_mesh, _wheel_body(True, settle), name="probe")
     dt = 0.9 * probe.summary()["dt_stable"]
-    shared = case(shared_mesh, body(dt, False), name="shared")
-    tied = case(tied_mesh, body(dt, True), name="tied")
+    shared = case(shared_mesh, _wheel_body(False, f"{settle}, DT={dt:.17g}"), name="shared")
+    tied = case(tied_mesh, _wheel_body(True, f"{settle}, DT={dt:.17g}"), name="tied")
     hs, ht = shared.history(), tied.history()
     assert shared.summary()["steps"] == tied.summary()["steps"] > 1000
     for column in ("hub_z", "contact_area", "internal_energy", "hub_fz"):
@@ -49,6 +58,32 @@ def test_tied_band_at_the_core_nodes_is_the_shared_band(case):
         assert scale > 0, column
         assert np.abs(hs[column] - ht[column]).max() <= 1e-6 * scale, column
     assert hs["contact_area"].iloc[-1] > 0
+
+
+def test_tied_band_is_scaled_selectively_like_the_shared_one(case):
+    """Selective mass scaling through the tie (a tied node's point is its face's weighted
+    nodes): at coincident nodes the same run as the shared band, rolling, to rounding."""
+    shared = case(wheel_mesh(n_radial=2, n_circ=48, n_axial=4).mesh, _rolling_body(False), name="shared")
+    tied = case(wheel_mesh(n_radial=2, n_circ=48, n_axial=4, band_axial=4).mesh, _rolling_body(True), name="tied")
+    hs, ht = shared.history(), tied.history()
+    for column in ("hub_z", "internal_energy", "hub_fz", "torsional_deflection", "hub_torque"):
+        scale = np.abs(hs[column]).max()
+        assert np.abs(hs[column] - ht[column]).max() <= 1e-6 * scale, column
+    assert tied.summary()["added_mass"] == pytest.approx(shared.summary()["added_mass"], rel=1e-12)
+    assert tied.summary()["added_mass"] > 50 * 0.0005 * 7900.0 * 0.61 * np.pi * 0.254  # the band is scaled
+
+
+def test_refined_tied_band_mass_solves_agree(case):
+    """A band twice as fine as the core across the width (slaves at mid-edges, weights 1/2):
+    the Cholesky factor of the weighted selective mass and the conjugate gradient on its
+    product agree on the objectives; the finer band adds its own scaled mass."""
+    mesh = wheel_mesh(n_radial=2, n_circ=48, n_axial=4, band_axial=8).mesh
+    exact = case(mesh, _rolling_body(True), name="cholesky").summary()
+    iterative = case(mesh, _rolling_body(True, "CG"), name="cg").summary()
+    assert exact["mass_solver"] == "cholesky" and iterative["mass_solver"] == "cg"
+    for key in ("max_torsional_deflection", "rms_contact_area"):
+        assert iterative[key] == pytest.approx(exact[key], rel=1e-3), key
+    assert exact["energy_error"] < 1e-3
 
 
 @pytest.mark.parametrize("tied", [True, False], ids=["tied", "loose"])
