@@ -26,4 +26,15 @@ wsStatus wsError_Run(wsError *err, const char *fmt, ...)
     ;
 double wsWallClock(void);
 
+/* The element kernels are built twice on x86-64, for AVX2 and for the baseline,
+ * and the loader picks one for the CPU (GCC function multi-versioning). The C11
+ * mode keeps floating-point contraction off, so both do the same IEEE
+ * operations in the same order and give the same results bit for bit; only the
+ * vector width differs. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(WS_NO_CLONES)
+#define WS_KERNEL __attribute__((target_clones("avx2", "default")))
+#else
+#define WS_KERNEL
+#endif
+
 #endif

@@ -1,5 +1,6 @@
 #include "hex8.h"
 #include <math.h>
+#include "core.h"
 #include <string.h>
 #include "la.h"
 
@@ -190,7 +191,7 @@ static void balanceMoment(const double Xr[24], const double Jinv[9], const doubl
     }
 }
 
-int wsHex8_Force(const double x[24], const double Xr[24], const double Jinv[9], const double dN[24],
+WS_KERNEL int wsHex8_Force(const double x[24], const double Xr[24], const double Jinv[9], const double dN[24],
                  const float K[576], double f[24], double R[9], double *energy)
 {
     /* F = sum_a x_a (dN_a/dX)^T at the centre; R from F = R U */

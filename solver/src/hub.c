@@ -118,12 +118,16 @@ void wsHub_Deflections(const wsModel *m, double *lateral, double *torsional)
     if (sw > 0.0) *lateral = sy / sw;
     /* tread: mean rotation about the spin axis relative to the hub's */
     if (!m->hub.present) return;
-    double st = 0.0;
+    /* the angle (measured from +z towards +x) from the node's reference arm
+     * turned with the hub, u, to its current arm v: atan2(u x v, u . v) in
+     * (-pi, pi], one atan2 per node */
+    double ct = cos(theta), sn = sin(theta), st = 0.0;
     for (int q = 0; q < c->n; ++q) {
         int i = c->node[q];
-        double a = atan2(m->x[i] - C[0], m->z[i] - C[2]) - atan2(m->X[i] - C0[0], m->Z[i] - C0[2]) - theta;
-        a = remainder(a, 2.0 * M_PI);
-        st += a;
+        double rx = m->X[i] - C0[0], rz = m->Z[i] - C0[2];
+        double ux = ct * rx + sn * rz, uz = -sn * rx + ct * rz;
+        double vx = m->x[i] - C[0], vz = m->z[i] - C[2];
+        st += atan2(vx * uz - vz * ux, vx * ux + vz * uz);
     }
     *torsional = st / c->n;
 }

@@ -20,6 +20,7 @@ struct wsWork {
     double *fex, *fey, *fez, *mex, *mey, *mez; /* external loads and gravity */
     double hubVo[3], hubWo;                    /* hub velocity and spin at n-1/2 */
     double *acc;                               /* 3 x nn accelerations */
+    double *nodeR;                             /* 9 per node with rotations: its rotation matrix */
     double *cgX, *cgR, *cgZ, *cgP, *cgQ, *mdv, *cgPrev;  /* 3 per selectively scaled node */
 };
 
@@ -40,6 +41,7 @@ wsWork *wsCreateWork(const wsModel *m)
                     &w->fex, &w->fey, &w->fez, &w->mex, &w->mey, &w->mez};
     for (size_t k = 0; k < sizeof a / sizeof a[0]; ++k) *a[k] = wsAlloc((size_t)m->nn, sizeof(double));
     w->acc = wsAlloc(3 * (size_t)m->nn, sizeof(double));
+    w->nodeR = wsAlloc(9 * (size_t)m->nn, sizeof(double));
     double **b[] = {&w->cgX, &w->cgR, &w->cgZ, &w->cgP, &w->cgQ, &w->mdv, &w->cgPrev};
     for (size_t k = 0; k < sizeof b / sizeof b[0]; ++k) *b[k] = wsAlloc(3 * (size_t)m->nsmsNodes, sizeof(double));
     return w;
@@ -50,7 +52,7 @@ void wsDestroyWork(wsWork *w)
     if (!w) return;
     double *a[] = {w->hexX, w->hexF, w->shX, w->shR, w->shF, w->shM, w->bmX, w->bmR, w->bmF, w->bmM,
                    w->vox, w->voy, w->voz, w->wox, w->woy, w->woz, w->fex, w->fey, w->fez, w->mex, w->mey, w->mez,
-                   w->acc, w->cgX, w->cgR, w->cgZ, w->cgP, w->cgQ, w->mdv, w->cgPrev};
+                   w->acc, w->nodeR, w->cgX, w->cgR, w->cgZ, w->cgP, w->cgQ, w->mdv, w->cgPrev};
     for (size_t k = 0; k < sizeof a / sizeof a[0]; ++k) wsFree(a[k]);
     wsFree(w);
 }
@@ -117,13 +119,16 @@ wsStatus wsModel_InternalForces(wsModel *m, wsWork *w)
             x[3 * a + 2] = m->z[n[a]];
         }
     }
+    /* each node's rotation matrix once, then copied to its elements */
+    for (int i = 0; i < m->nn; ++i)
+        if (m->hasRot[i]) nodeRotation(m, i, w->nodeR + 9 * i);
     for (int s = 0; s < m->nshell; ++s) {
         const int *n = m->shNode + 4 * s;
         for (int a = 0; a < 4; ++a) {
             w->shX[12 * s + 3 * a] = m->x[n[a]];
             w->shX[12 * s + 3 * a + 1] = m->y[n[a]];
             w->shX[12 * s + 3 * a + 2] = m->z[n[a]];
-            nodeRotation(m, n[a], w->shR + 36 * s + 9 * a);
+            memcpy(w->shR + 36 * s + 9 * a, w->nodeR + 9 * n[a], 9 * sizeof(double));
         }
     }
     for (int b = 0; b < m->nbeam; ++b) {
@@ -132,7 +137,7 @@ wsStatus wsModel_InternalForces(wsModel *m, wsWork *w)
             w->bmX[6 * b + 3 * a] = m->x[n[a]];
             w->bmX[6 * b + 3 * a + 1] = m->y[n[a]];
             w->bmX[6 * b + 3 * a + 2] = m->z[n[a]];
-            nodeRotation(m, n[a], w->bmR + 18 * b + 9 * a);
+            memcpy(w->bmR + 18 * b + 9 * a, w->nodeR + 9 * n[a], 9 * sizeof(double));
         }
     }
     double t1 = wsWallClock();
@@ -149,7 +154,7 @@ wsStatus wsModel_InternalForces(wsModel *m, wsWork *w)
     }
     for (int s = 0; s < m->nshell; ++s) {
         if (wsShell4_Force(w->shX + 12 * s, w->shR + 36 * s, m->shXl + 12 * s, m->shE0 + 9 * s,
-                           m->shK + 576 * s, w->shF + 12 * s, w->shM + 12 * s, &m->shEnergy[s]) && bad < 0) {
+                           m->shK + WS_SHELL4_PACKED * s, w->shF + 12 * s, w->shM + 12 * s, &m->shEnergy[s]) && bad < 0) {
             bad = s;
             badType = 1;
         }

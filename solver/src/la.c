@@ -17,12 +17,14 @@ int wsPolarRotation(const double f[9], double r[9])
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j) {
                 double v = 0.5 * (g * x[3 * i + j] + xi[3 * j + i] / g);
-                diff = fmax(diff, fabs(v - x[3 * i + j]));
+                double step = fabs(v - x[3 * i + j]);
+                if (step > diff) diff = step; /* fmax, inline: this loop is hot */
                 r[3 * i + j] = v;
             }
         memcpy(x, r, sizeof x);
-        /* quadratic convergence: the error after this step is about diff^2 */
-        if (diff < 1e-8) return it;
+        /* quadratic convergence: the error after this step is about diff^2,
+         * 1e-12 at diff 1e-6 (the stiffness is stored in single precision) */
+        if (diff < 1e-6) return it;
     }
     return 40;
 }

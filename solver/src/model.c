@@ -526,7 +526,7 @@ static wsStatus setupShells(wsModel *m, const wsSection *sec, const int *secOf)
     m->shElem = wsAlloc((size_t)n, sizeof(int));
     m->shNode = wsAlloc((size_t)n * 4, sizeof(int));
     m->shMat = wsAlloc((size_t)n, sizeof(int));
-    m->shK = wsAlloc((size_t)n * 576, sizeof(float));
+    m->shK = wsAlloc((size_t)n * WS_SHELL4_PACKED, sizeof(float));
     m->shXl = wsAlloc((size_t)n * 12, sizeof(double));
     m->shE0 = wsAlloc((size_t)n * 9, sizeof(double));
     m->shThick = wsAlloc((size_t)n, sizeof(double));
@@ -555,7 +555,7 @@ static wsStatus setupShells(wsModel *m, const wsSection *sec, const int *secOf)
         double K[576];
         if (wsShell4_Setup(X, mat->E[0], mat->nu[0], s->thickness, mat->rho, K, m->shXl + 12 * k, m->shE0 + 9 * k, &p))
             return wsLine_Error(&m->deck, &m->deck.lines[me->elemLine[e]], "shell element %ld is degenerate or too warped", me->elemLabel[e]);
-        for (int q = 0; q < 576; ++q) m->shK[576 * k + q] = (float)K[q];
+        wsShell4_Pack(K, m->shK + WS_SHELL4_PACKED * k);
         m->shElem[k] = e;
         m->shMat[k] = s->mat;
         m->shThick[k] = s->thickness;

@@ -1,5 +1,6 @@
 #include "shell4.h"
 #include <math.h>
+#include "core.h"
 #include <string.h>
 #include "la.h"
 
@@ -237,8 +238,22 @@ double wsShell4_RotaryFactor(double area, double t)
     return fmax(0.25 * area, t * t / 12.0);
 }
 
-int wsShell4_Force(const double x[12], const double Rn[36], const double Xl[12],
-                   const double E0[9], const float K[576], double f[12], double mo[12],
+/* Local DOF numbers of the membrane (2 per node) and plate (3 per node) blocks. */
+static const int MEMBRANE[8] = {0, 1, 6, 7, 12, 13, 18, 19};
+static const int PLATE[12] = {2, 3, 4, 8, 9, 10, 14, 15, 16, 20, 21, 22};
+
+void wsShell4_Pack(const double K[576], float packed[WS_SHELL4_PACKED])
+{
+    int q = 0;
+    for (int j = 0; j < 8; ++j)
+        for (int i = 0; i < 8; ++i) packed[q++] = (float)K[MEMBRANE[i] * 24 + MEMBRANE[j]];
+    for (int j = 0; j < 12; ++j)
+        for (int i = 0; i < 12; ++i) packed[q++] = (float)K[PLATE[i] * 24 + PLATE[j]];
+    for (int a = 0; a < 4; ++a) packed[q++] = (float)K[(6 * a + 5) * 24 + 6 * a + 5];
+}
+
+WS_KERNEL int wsShell4_Force(const double x[12], const double Rn[36], const double Xl[12],
+                   const double E0[9], const float K[WS_SHELL4_PACKED], double f[12], double mo[12],
                    double *energy)
 {
     /* corotational: frame E from the current nodes, local displacement
@@ -256,13 +271,25 @@ int wsShell4_Force(const double x[12], const double Rn[36], const double Xl[12],
             for (int j = 0; j < 3; ++j) t2[3 * i + j] = t1[3 * i] * E0[3 * j] + t1[3 * i + 1] * E0[3 * j + 1] + t1[3 * i + 2] * E0[3 * j + 2];
         wsVectorFromRotation(t2, d + 6 * a + 3);
     }
-    /* f_local = K d, column by column (K symmetric), vectorisable */
-    for (int r = 0; r < 24; ++r) fl[r] = 0.0;
-    for (int c = 0; c < 24; ++c) {
-        const float *kc = K + 24 * c;
-        double dc = d[c];
-        for (int r = 0; r < 24; ++r) fl[r] += (double)kc[r] * dc;
+    /* f_local = K d block by block, column by column (K symmetric), in
+     * block-local order so that each column update vectorises */
+    double dm[8], dp[12], fm[8] = {0}, fp[12] = {0};
+    for (int i = 0; i < 8; ++i) dm[i] = d[MEMBRANE[i]];
+    for (int i = 0; i < 12; ++i) dp[i] = d[PLATE[i]];
+    const float *km = K, *kp = K + 64, *kd = K + 64 + 144;
+    for (int c = 0; c < 8; ++c) {
+        const float *kc = km + 8 * c;
+        double dc = dm[c];
+        for (int r = 0; r < 8; ++r) fm[r] += (double)kc[r] * dc;
     }
+    for (int c = 0; c < 12; ++c) {
+        const float *kc = kp + 12 * c;
+        double dc = dp[c];
+        for (int r = 0; r < 12; ++r) fp[r] += (double)kc[r] * dc;
+    }
+    for (int i = 0; i < 8; ++i) fl[MEMBRANE[i]] = fm[i];
+    for (int i = 0; i < 12; ++i) fl[PLATE[i]] = fp[i];
+    for (int a = 0; a < 4; ++a) fl[6 * a + 5] = (double)kd[a] * d[6 * a + 5];
     double e = 0.0;
     for (int r = 0; r < 24; ++r) e += fl[r] * d[r];
     *energy = 0.5 * e;

@@ -228,8 +228,6 @@ wsStatus wsTie_Setup(wsModel *m)
     return s;
 }
 
-int wsTie_IsSlave(const wsModel *m, int i) { return m->tie.n > 0 && m->tie.slotOf[i] >= 0; }
-
 double wsTie_OwnMass(const wsModel *m, int i)
 {
     int k = m->tie.n > 0 ? m->tie.slotOf[i] : -1;

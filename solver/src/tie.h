@@ -21,8 +21,8 @@ void wsTie_GatherForces(wsModel *m);
  * position update) from their faces' nodes. */
 void wsTie_Velocities(wsModel *m);
 void wsTie_Positions(wsModel *m);
-/* 1 if node i is a tied slave. */
-int wsTie_IsSlave(const wsModel *m, int i);
+/* 1 if node i is a tied slave (inline: asked per node per step). */
+static inline int wsTie_IsSlave(const wsModel *m, int i) { return m->tie.n > 0 && m->tie.slotOf[i] >= 0; }
 /* Node i's own translational mass: a slave's before it went to its face. */
 double wsTie_OwnMass(const wsModel *m, int i);
 
