@@ -1,8 +1,8 @@
 """Benchmark wheelsim on the thesis-size homogeneous wheel through both drive scenarios.
 
 Wheel: D_w 0.61, b_w 0.254, D_h 0.3 m (thesis Table 6-1), structured hexahedral core
-(Table 6-4 solution MT, orthotropic) with a 1 mm 304-steel tread band of shells on its
-outer surface; scenarios of Table 6-1 (maneuver: W 490.5 N, omega 0.29 rad/s, v 0.3 m/s
+(Table 6-4 solution MT, orthotropic; 1,720 hexahedra) with a 1 mm 304-steel tread band of
+1,548 shells tied to its outer surface (wheel_model.THESIS_MESH, as in thesis section 6.1); scenarios of Table 6-1 (maneuver: W 490.5 N, omega 0.29 rad/s, v 0.3 m/s
 along y, mu 0.3; obstacle: v 0.1 m/s along x over a step). Each scenario runs N times on one
 core; printed per scenario: median wall time, steps, element updates per second and
 microseconds per element per step (from summary.json's steps, n_elements and wall_time_s),
@@ -32,7 +32,7 @@ import meshio
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "tests" / "solver"))
 
-from wheel_model import POLICY, scenario_deck, wheel_mesh  # noqa: E402  (test-side mesh generator)
+from wheel_model import POLICY, THESIS_MESH, scenario_deck, wheel_mesh  # noqa: E402  (test-side mesh generator)
 
 TARGET_WALL_S = 10.0
 TARGET_US_PER_ELEMENT_STEP = 1.0
@@ -43,9 +43,11 @@ def parse_args(argv=None):
     parser.add_argument("--repeat", type=int, default=3, help="runs per scenario (median reported)")
     parser.add_argument("--binary", type=Path, default=REPO / "solver" / "build" / "wheelsim")
     parser.add_argument("--no-build", action="store_true", help="do not run make -C solver first")
-    parser.add_argument("--n-radial", type=int, default=2)
-    parser.add_argument("--n-circ", type=int, default=86)
-    parser.add_argument("--n-axial", type=int, default=10)
+    parser.add_argument("--n-radial", type=int, default=THESIS_MESH["n_radial"])
+    parser.add_argument("--n-circ", type=int, default=THESIS_MESH["n_circ"])
+    parser.add_argument("--n-axial", type=int, default=THESIS_MESH["n_axial"])
+    parser.add_argument("--band-axial", type=int, default=THESIS_MESH["band_axial"],
+                        help="band divisions across the width, tied to the core; 0: the band shares the core's nodes")
     # unset: each scenario's policy, whose quasi-static validity tests/solver/test_quasi_static.py
     # checks; set: the same value for both scenarios
     parser.add_argument("--dt", type=float, help="mass-scaling target step (s)")
@@ -91,7 +93,9 @@ def main(argv=None):
     binary = workdir / "wheelsim"
     shutil.copy2(args.binary, binary)
     version = subprocess.run([str(binary), "--version"], capture_output=True, text=True).stdout.strip()
-    wheel = wheel_mesh(n_radial=args.n_radial, n_circ=args.n_circ, n_axial=args.n_axial)
+    tied = args.band_axial > 0
+    wheel = wheel_mesh(n_radial=args.n_radial, n_circ=args.n_circ, n_axial=args.n_axial,
+                       band_axial=args.band_axial if tied else None)
     meshio.write(workdir / "wheel.inp", wheel.mesh, file_format="abaqus")
     print(f"{version}; wheel {wheel.n_hex} hexahedra + {wheel.n_shell} shells; {args.repeat} runs per scenario")
     results = {}
@@ -102,7 +106,7 @@ def main(argv=None):
               f"(real, measured from {policy['real_ramp'] + policy['real_startup']:g} s), "
               f"drive damping {policy['drive_damping']:g} 1/s")
         deck = workdir / f"{scenario}.deck"
-        deck.write_text(scenario_deck(scenario, **policy,
+        deck.write_text(scenario_deck(scenario, **policy, tied_band=tied,
                                       extra_control=f", MASS_SCALING={args.mass_scaling}" if args.mass_scaling else ""))
         walls, summaries = [], []
         for k in range(args.repeat):

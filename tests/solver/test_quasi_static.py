@@ -19,8 +19,9 @@ policy's objectives within 5 % of it.
 
 Geometry D_w 0.61, b_w 0.254, D_h 0.3 m (Table 6-1); core: Table 6-4 solution MT;
 1 mm 304 steel tread band (Table 6-5); the 30 mm step's edge rounded to 5 mm. The normal suite runs a coarse mesh; the
-thesis-size mesh (1,720 hexahedra, 860 shells) is ``slow`` (about 2 min per scenario on
-2 cores; the benchmark runs its baseline).
+thesis-size mesh (1,720 hexahedra and a band of 1,548 shells tied to them,
+``wheel_model.THESIS_MESH``) is ``slow`` (a few minutes per scenario on 2 cores; the
+benchmark runs its baseline).
 """
 
 from concurrent.futures import ThreadPoolExecutor
@@ -29,12 +30,12 @@ import numpy as np
 import pytest
 
 from wsharness import cpu_count, run_ok
-from wheel_model import POLICY, scenario_deck, wheel_mesh
+from wheel_model import POLICY, THESIS_MESH, scenario_deck, wheel_mesh
 
 #: The objectives each scenario feeds (lunarwheel.objectives).
 OBJECTIVES = {"maneuver": ["max_lateral_deflection"],
               "obstacle": ["rms_contact_area", "max_torsional_deflection"]}
-MESHES = {"coarse": dict(n_radial=2, n_circ=48, n_axial=4), "thesis": dict(n_radial=2, n_circ=86, n_axial=10)}
+MESHES = {"coarse": dict(n_radial=2, n_circ=48, n_axial=4), "thesis": THESIS_MESH}
 VARIANTS = ("half-added-mass", "half-compression", "double-penalty", "half-drive-damping")
 
 _cache = {}
@@ -47,6 +48,7 @@ def _sensitivity(wheelsim, folder, size, scenario):
         return _cache[key]
     folder.mkdir(parents=True, exist_ok=True)
     wheel = wheel_mesh(**MESHES[size])
+    tied = MESHES[size].get("band_axial") is not None
     wheel.mesh.write(folder / "wheel.inp", file_format="abaqus")
     policy = POLICY[scenario]
     dt, k = policy["dt"], policy["compression"]
@@ -55,7 +57,7 @@ def _sensitivity(wheelsim, folder, size, scenario):
         deck = folder / f"{name}.deck"
         deck.write_text(scenario_deck(scenario, **{**policy, "dt": dt, "compression": compression,
                                                    "drive_damping": damping_factor * policy["drive_damping"]},
-                                      penalty=penalty))
+                                      penalty=penalty, tied_band=tied))
         return run_ok(wheelsim, deck, outdir=folder / name, timeout=1800).summary()
 
     base = run("baseline", dt, k)
@@ -103,7 +105,8 @@ def test_policy_matches_the_run_without_devices(wheelsim, tmp_path_factory, scen
     base, _ = _sensitivity(wheelsim, folder, "thesis", scenario)
     policy = POLICY[scenario]
     deck = folder / "no-devices.deck"
-    deck.write_text(scenario_deck(scenario, **{**policy, "dt": None, "compression": 1.0}))
+    deck.write_text(scenario_deck(scenario, **{**policy, "dt": None, "compression": 1.0},
+                                  tied_band=MESHES["thesis"].get("band_axial") is not None))
     reference = run_ok(wheelsim, deck, outdir=folder / "no-devices", timeout=3600).summary()
     assert reference["added_mass"] == 0
     moved = {objective: base[objective] / reference[objective] - 1 for objective in OBJECTIVES[scenario]}

@@ -19,7 +19,7 @@ import numpy as np
 
 from lunarwheel.deck import solver_material_constants
 
-__all__ = ["WheelMesh", "wheel_mesh"]
+__all__ = ["POLICY", "THESIS_MESH", "WheelMesh", "scenario_deck", "wheel_mesh"]
 
 
 @dataclass(frozen=True)
@@ -172,6 +172,11 @@ SCENARIOS = {
     "obstacle": dict(load=490.5, omega=0.29, vx=0.1, vy=0.0, mu=0.3),
 }
 
+#: The thesis wheel's mesh (section 6.1): 1,720 hexahedra, 2 through the radius, 86 around
+#: and 10 across; a band of 1,548 shells, 18 across, tied to the core (the thesis bound its
+#: shell band to the solid by a contact interface).
+THESIS_MESH = dict(n_radial=2, n_circ=86, n_axial=10, band_axial=18)
+
 #: The numerical devices of a drive run on the thesis-size wheel, per scenario, checked by
 #: test_quasi_static.py (halving the added mass, the compression or the drive damping, or
 #: doubling the penalty) and timed by solver/bench/bench_wheel.py: selective mass scaling
@@ -182,11 +187,15 @@ SCENARIOS = {
 #: the start from rest leaves; the swing depends on the ramp and the damping, not on the
 #: wheel). The obstacle run is compressed half as much, with less mass scaling: the wheel meets
 #: the step at 0.33 s of real drive, and the twist peak there is a short transient that
-#: compression 4 inflated and mass scaling damped (half the added mass: +9 %).
+#: compression 4 inflated and mass scaling damped (half the added mass: +9 %). Settling
+#: takes 0.05 s (load ramped over 0.025 s): with 0.1 s every objective came out the same
+#: to 5 digits. On THESIS_MESH's tied band (its finer shells need more mass scaling than
+#: a band sharing the core's 86 x 10 nodes) the obstacle's DT 4.5e-5 s left the max
+#: torsion +4.99 % from half the added mass; 4e-5 s gives +4.3 %.
 POLICY = {
-    "maneuver": dict(dt=5.5e-5, compression=4.0, settle_time=0.1, real_ramp=0.1, real_startup=0.15,
+    "maneuver": dict(dt=5.5e-5, compression=4.0, settle_time=0.05, real_ramp=0.1, real_startup=0.15,
                      drive_damping=300.0, real_drive_time=0.5),
-    "obstacle": dict(dt=4.5e-5, compression=2.0, settle_time=0.1, real_ramp=0.1, real_startup=0.15,
+    "obstacle": dict(dt=4.0e-5, compression=2.0, settle_time=0.05, real_ramp=0.1, real_startup=0.15,
                      drive_damping=300.0, real_drive_time=0.5),
 }
 
@@ -210,7 +219,7 @@ def core_constants(core, axes):
 def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, axes="cartesian", band_thickness=0.001, hub_mass=10.0,
                   settle_time=0.2, real_drive_time=0.5, real_ramp=0.1, real_startup=0.0, compression=1.0, dt=None,
                   penalty=None, damping=60.0, drive_damping=300.0, step_x=0.16, step_height=0.03, step_radius=0.005, history_dt=None,
-                  motion=None,
+                  motion=None, tied_band=False,
                   extra_output="", extra_control=""):
     """Deck text of one drive scenario on the wheel mesh in ``mesh_file``.
 
@@ -248,6 +257,9 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, axes="cartesian
     motion : dict or None
         Replacements for the Table 6-1 values of the scenario (keys of ``SCENARIOS``: load,
         omega, vx, vy, mu; real, uncompressed rates).
+    tied_band : bool
+        The mesh's band has nodes of its own (``wheel_mesh(band_axial=...)``): tie them to
+        the core.
     extra_output, extra_control : str
         Text appended to the ``*OUTPUT`` and ``*CONTROL`` lines (", NAME=value" pairs).
     """
@@ -274,6 +286,8 @@ def scenario_deck(scenario, mesh_file="wheel.inp", core=CORE_MT, axes="cartesian
     if scenario == "obstacle":
         lines.append(f"*OBSTACLE, X={step_x:.17g}, HEIGHT={step_height:.17g}"
                      + (f", RADIUS={step_radius:.17g}" if step_radius else ""))
+    if tied_band:
+        lines.append("*TIE, NSET=BAND_NODES, ELSET=WHEEL")
     lines += [
         "*CONTACT, NSET=TREAD",
         control,
