@@ -62,6 +62,36 @@ static wsStatus boundaryFaces(wsModel *m, const wsCard *c, const wsSet *set, Tie
     return ws_ok;
 }
 
+/* A boundary face's corners, centre, the gap a slave may have from it, and its
+ * reach from the centre (the quick reject), computed once per *TIE card. */
+typedef struct FaceGeo {
+    double P[4][3], centre[3], allowedGap, reach;
+} FaceGeo;
+
+static FaceGeo *faceGeometry(const wsModel *m, const TieFace *f, int nf, double tol)
+{
+    FaceGeo *g = wsAlloc((size_t)(nf > 0 ? nf : 1), sizeof(FaceGeo));
+    for (int e = 0; e < nf; ++e) {
+        FaceGeo *q = &g[e];
+        double edge = 0.0;
+        for (int a = 0; a < 4; ++a) {
+            int n = f[e].node[a];
+            q->P[a][0] = m->X[n];
+            q->P[a][1] = m->Y[n];
+            q->P[a][2] = m->Z[n];
+        }
+        for (int k = 0; k < 3; ++k) q->centre[k] = 0.25 * (q->P[0][k] + q->P[1][k] + q->P[2][k] + q->P[3][k]);
+        for (int a = 0; a < 4; ++a) {
+            double dv[3] = {q->P[(a + 1) % 4][0] - q->P[a][0], q->P[(a + 1) % 4][1] - q->P[a][1],
+                            q->P[(a + 1) % 4][2] - q->P[a][2]};
+            edge += 0.25 * wsNorm3(dv);
+        }
+        q->allowedGap = tol > 0.0 ? tol : 0.05 * edge;
+        q->reach = 2.0 * edge + q->allowedGap;
+    }
+    return g;
+}
+
 static void bilinearWeights(double xi, double eta, double w[4])
 {
     w[0] = 0.25 * (1.0 - xi) * (1.0 - eta);
@@ -130,6 +160,7 @@ static wsStatus tieCard(wsModel *m, const wsCard *c, unsigned char *isMaster)
     TieFace *f = NULL;
     int nf = 0;
     if ((s = boundaryFaces(m, c, elems, &f, &nf))) return s;
+    FaceGeo *geo = faceGeometry(m, f, nf, tol);
     unsigned char *onElems = wsAlloc((size_t)m->nn, 1);
     for (int q = 0; q < elems->n; ++q)
         for (int a = 0; a < 8; ++a) onElems[m->mesh.elemNode[8 * elems->idx[q] + a]] = 1;
@@ -152,27 +183,13 @@ static wsStatus tieCard(wsModel *m, const wsCard *c, unsigned char *isMaster)
         double p[3] = {m->X[i], m->Y[i], m->Z[i]}, best = 1e300, bestW[4] = {0, 0, 0, 0};
         int bestFace = -1;
         for (int e = 0; e < nf; ++e) {
-            double P[4][3], edge = 0.0, w[4];
-            for (int a = 0; a < 4; ++a) {
-                int n = f[e].node[a];
-                P[a][0] = m->X[n];
-                P[a][1] = m->Y[n];
-                P[a][2] = m->Z[n];
-            }
-            for (int a = 0; a < 4; ++a) {
-                double dv[3] = {P[(a + 1) % 4][0] - P[a][0], P[(a + 1) % 4][1] - P[a][1], P[(a + 1) % 4][2] - P[a][2]};
-                edge += 0.25 * wsNorm3(dv);
-            }
-            double allowedGap = tol > 0.0 ? tol : 0.05 * edge;
-            /* quick reject: farther from the centre than the face's reach */
-            double cx = 0.25 * (P[0][0] + P[1][0] + P[2][0] + P[3][0]) - p[0];
-            double cy = 0.25 * (P[0][1] + P[1][1] + P[2][1] + P[3][1]) - p[1];
-            double cz = 0.25 * (P[0][2] + P[1][2] + P[2][2] + P[3][2]) - p[2];
-            if (sqrt(cx * cx + cy * cy + cz * cz) > 2.0 * edge + allowedGap) continue;
-            double gap = closestPoint(P, p, w);
+            FaceGeo *q = &geo[e];
+            double dc[3] = {q->centre[0] - p[0], q->centre[1] - p[1], q->centre[2] - p[2]};
+            if (wsNorm3(dc) > q->reach) continue; /* quick reject */
+            double w[4], gap = closestPoint(q->P, p, w);
             /* relative to the allowance, so that the face a point lies on wins */
-            if (gap <= allowedGap && gap / allowedGap < best) {
-                best = gap / allowedGap;
+            if (gap <= q->allowedGap && gap / q->allowedGap < best) {
+                best = gap / q->allowedGap;
                 bestFace = e;
                 memcpy(bestW, w, sizeof bestW);
             }
@@ -182,6 +199,11 @@ static wsStatus tieCard(wsModel *m, const wsCard *c, unsigned char *isMaster)
                              tol > 0.0 ? "TOLERANCE" : "5 % of the face's size");
             break;
         }
+        for (int a = 0; a < 4 && !s; ++a)
+            if (bestW[a] > 0.0 && t->slotOf[f[bestFace].node[a]] >= 0)
+                s = wsCard_Error(d, c, "node %ld would carry node %ld, which is tied itself", label,
+                                 m->mesh.nodeLabel[f[bestFace].node[a]]);
+        if (s) break;
         int k = t->n++;
         t->node[k] = i;
         t->slotOf[i] = k;
@@ -190,7 +212,7 @@ static wsStatus tieCard(wsModel *m, const wsCard *c, unsigned char *isMaster)
             int n = f[bestFace].node[a];
             t->master[4 * k + a] = n;
             t->w[4 * k + a] = bestW[a];
-            isMaster[n] = 1;
+            if (bestW[a] > 0.0) isMaster[n] = 1;
             X[0] += bestW[a] * m->X[n];
             X[1] += bestW[a] * m->Y[n];
             X[2] += bestW[a] * m->Z[n];
@@ -201,6 +223,7 @@ static wsStatus tieCard(wsModel *m, const wsCard *c, unsigned char *isMaster)
         m->Z[i] = m->z[i] = m->mesh.Z[i] = X[2];
     }
     wsFree(onElems);
+    wsFree(geo);
     wsFree(f);
     return s;
 }
@@ -215,14 +238,6 @@ wsStatus wsTie_Setup(wsModel *m)
     wsStatus s = ws_ok;
     for (int ci = 0; ci < m->deck.ncards && !s; ++ci)
         if (strcmp(m->deck.cards[ci].keyword, "TIE") == 0) s = tieCard(m, &m->deck.cards[ci], isMaster);
-    /* a slave of one card cannot be a face node of a later one either */
-    for (int k = 0; k < t->n && !s; ++k)
-        if (isMaster[t->node[k]]) {
-            const wsCard *c = NULL;
-            for (int ci = 0; ci < m->deck.ncards; ++ci)
-                if (strcmp(m->deck.cards[ci].keyword, "TIE") == 0) c = &m->deck.cards[ci];
-            s = wsCard_Error(&m->deck, c, "node %ld is tied and carries another tie's slaves", m->mesh.nodeLabel[t->node[k]]);
-        }
     wsFree(isMaster);
     t->mass = wsAlloc((size_t)(t->n > 0 ? t->n : 1), sizeof(double));
     return s;
