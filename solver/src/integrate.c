@@ -22,7 +22,20 @@ struct wsWork {
     double *acc;                                        /* 3 x nn accelerations */
     double *nodeR;                                      /* 9 per node with rotations: its rotation matrix */
     double *cgX, *cgR, *cgZ, *cgP, *cgQ, *mdv, *cgPrev; /* 3 per selectively scaled node */
+    /* per node, constant over a run (masses, supports and ties are set up
+     * before it): read every step instead of the conditions they stand for */
+    unsigned char *free;  /* freeNode() */
+    unsigned char *moves; /* free or a tied slave: its velocity is updated */
+    unsigned char *fixed; /* bits 0..5: DOF prescribed (a hub node's are all) */
+    /* selective mass matrix: a point's value depends on its node only (a
+     * tied node's face weights are the same in all its elements), so
+     * massApply interpolates each node once: the points that come first for
+     * their node, and for every point the one it copies */
+    int nsmsUnique, *smsUnique, *smsPointFirst;
+    double *smsP; /* 3 per point: the interpolated values */
 };
+
+static int freeNode(const wsModel *m, int i) { return m->active[i] && !m->hubNode[i] && m->mass[i] > 0.0; }
 
 wsWork *wsCreateWork(const wsModel *m)
 {
@@ -44,6 +57,28 @@ wsWork *wsCreateWork(const wsModel *m)
     w->nodeR = wsAlloc(9 * (size_t)m->nn, sizeof(double));
     double **b[] = {&w->cgX, &w->cgR, &w->cgZ, &w->cgP, &w->cgQ, &w->mdv, &w->cgPrev};
     for (size_t k = 0; k < sizeof b / sizeof b[0]; ++k) *b[k] = wsAlloc(3 * (size_t)m->nsmsNodes, sizeof(double));
+    w->free = wsAlloc((size_t)m->nn, 1);
+    w->moves = wsAlloc((size_t)m->nn, 1);
+    w->fixed = wsAlloc((size_t)m->nn, 1);
+    for (int i = 0; i < m->nn; ++i) {
+        w->free[i] = (unsigned char)freeNode(m, i);
+        w->moves[i] = (unsigned char)(w->free[i] || wsTie_IsSlave(m, i));
+        w->fixed[i] = (unsigned char)(m->hubNode[i] ? 0x3f : m->fixMask[i] & 0x3f);
+    }
+    int points = m->nsms > 0 ? m->smsStart[m->nsms] : 0, *firstOf = wsAlloc((size_t)m->nn + 1, sizeof(int));
+    w->smsUnique = wsAlloc((size_t)points + 1, sizeof(int));
+    w->smsPointFirst = wsAlloc((size_t)points + 1, sizeof(int));
+    w->smsP = wsAlloc(3 * (size_t)points + 1, sizeof(double));
+    for (int i = 0; i < m->nn; ++i) firstOf[i] = -1;
+    for (int a = 0; a < points; ++a) {
+        int i = m->smsPointNode[a];
+        if (firstOf[i] < 0) {
+            firstOf[i] = a;
+            w->smsUnique[w->nsmsUnique++] = a;
+        }
+        w->smsPointFirst[a] = firstOf[i];
+    }
+    wsFree(firstOf);
     return w;
 }
 
@@ -54,6 +89,12 @@ void wsDestroyWork(wsWork *w)
                    w->voy,  w->voz,   w->wox, w->woy, w->woz, w->fex, w->fey, w->fez, w->mex,   w->mey, w->mez,
                    w->acc,  w->nodeR, w->cgX, w->cgR, w->cgZ, w->cgP, w->cgQ, w->mdv, w->cgPrev};
     for (size_t k = 0; k < sizeof a / sizeof a[0]; ++k) wsFree(a[k]);
+    wsFree(w->free);
+    wsFree(w->moves);
+    wsFree(w->fixed);
+    wsFree(w->smsUnique);
+    wsFree(w->smsPointFirst);
+    wsFree(w->smsP);
     wsFree(w);
 }
 
@@ -210,13 +251,11 @@ static void externalForces(wsModel *m, wsWork *w, double t)
     }
 }
 
-static int freeNode(const wsModel *m, int i) { return m->active[i] && !m->hubNode[i] && m->mass[i] > 0.0; }
-
 /* y = M x on the nodes of the selectively scaled elements (local numbering,
  * 3 per node): lumped part plus, for every element, mu_e sum_a w_al (x_a -
  * mean_e x) at each local node l of its points x_a = sum_l w_al x_l (one
  * weight 1 for a node of its own, a tied node's face weights). */
-static void massApply(const wsModel *m, const double *x, double *y)
+static void massApply(const wsModel *m, wsWork *w, const double *x, double *y)
 {
     int ns = m->nsmsNodes;
     for (int j = 0; j < ns; ++j) {
@@ -225,36 +264,41 @@ static void massApply(const wsModel *m, const double *x, double *y)
         y[3 * j + 1] = mj * x[3 * j + 1];
         y[3 * j + 2] = mj * x[3 * j + 2];
     }
-    double xp[3 * 8];
+    /* x_a, once per node */
+    double *xp = w->smsP;
+    for (int u = 0; u < w->nsmsUnique; ++u) {
+        int a = w->smsUnique[u];
+        double *p = xp + 3 * a;
+        int r0 = m->smsPairStart[a], r1 = m->smsPairStart[a + 1];
+        if (r1 - r0 == 1) {
+            const double *x0 = x + 3 * m->smsPairLocal[r0];
+            p[0] = x0[0];
+            p[1] = x0[1];
+            p[2] = x0[2];
+            continue;
+        }
+        p[0] = p[1] = p[2] = 0.0;
+        for (int r = r0; r < r1; ++r) {
+            const double *xl = x + 3 * m->smsPairLocal[r];
+            double wr = m->smsPairW[r];
+            p[0] += wr * xl[0];
+            p[1] += wr * xl[1];
+            p[2] += wr * xl[2];
+        }
+    }
     for (int e = 0; e < m->nsms; ++e) {
         int a0 = m->smsStart[e], a1 = m->smsStart[e + 1];
         double mu = m->smsMu[e], inv = 1.0 / (double)(a1 - a0);
         double mean[3] = {0, 0, 0};
         for (int a = a0; a < a1; ++a) {
-            double *p = xp + 3 * (a - a0);
-            int r0 = m->smsPairStart[a], r1 = m->smsPairStart[a + 1];
-            const double *x0 = x + 3 * m->smsPairLocal[r0];
-            if (r1 - r0 == 1) {
-                p[0] = x0[0];
-                p[1] = x0[1];
-                p[2] = x0[2];
-            } else {
-                p[0] = p[1] = p[2] = 0.0;
-                for (int r = r0; r < r1; ++r) {
-                    const double *xl = x + 3 * m->smsPairLocal[r];
-                    double w = m->smsPairW[r];
-                    p[0] += w * xl[0];
-                    p[1] += w * xl[1];
-                    p[2] += w * xl[2];
-                }
-            }
+            const double *p = xp + 3 * w->smsPointFirst[a];
             mean[0] += p[0];
             mean[1] += p[1];
             mean[2] += p[2];
         }
         for (int k = 0; k < 3; ++k) mean[k] *= inv;
         for (int a = a0; a < a1; ++a) {
-            const double *p = xp + 3 * (a - a0);
+            const double *p = xp + 3 * w->smsPointFirst[a];
             double d[3] = {mu * (p[0] - mean[0]), mu * (p[1] - mean[1]), mu * (p[2] - mean[2])};
             int r0 = m->smsPairStart[a], r1 = m->smsPairStart[a + 1];
             if (r1 - r0 == 1) {
@@ -266,10 +310,10 @@ static void massApply(const wsModel *m, const double *x, double *y)
             }
             for (int r = r0; r < r1; ++r) {
                 int l = 3 * m->smsPairLocal[r];
-                double w = m->smsPairW[r];
-                y[l] += w * d[0];
-                y[l + 1] += w * d[1];
-                y[l + 2] += w * d[2];
+                double wr = m->smsPairW[r];
+                y[l] += wr * d[0];
+                y[l + 1] += wr * d[1];
+                y[l + 2] += wr * d[2];
             }
         }
     }
@@ -285,8 +329,9 @@ static void accelerations(wsModel *m, wsWork *w)
     int nn = m->nn, ns = m->nsmsNodes;
     double *a = w->acc;
     const double *f[3] = {m->fx, m->fy, m->fz};
+    const unsigned char *isFree = w->free;
     for (int k = 0; k < 3; ++k)
-        for (int i = 0; i < nn; ++i) a[k * nn + i] = freeNode(m, i) ? f[k][i] / m->mass[i] : 0.0;
+        for (int i = 0; i < nn; ++i) a[k * nn + i] = isFree[i] ? f[k][i] / m->mass[i] : 0.0;
     if (m->nsms == 0) return;
     if (m->massFactor) {
         double *b = w->cgX;
@@ -308,7 +353,7 @@ static void accelerations(wsModel *m, wsWork *w)
         w->cgPrev[l] = x[l];
         x[l] = 2.0 * x[l] - prev;
     }
-    massApply(m, x, q);
+    massApply(m, w, x, q);
     double fn = 0.0, rz = 0.0, rn = 0.0;
     for (int j = 0; j < ns; ++j) {
         int i = m->smsGlobal[j];
@@ -326,7 +371,7 @@ static void accelerations(wsModel *m, wsWork *w)
     }
     double tol2 = m->cgTol * m->cgTol * fn;
     for (int it = 0; it < 500 && rn > tol2; ++it) {
-        massApply(m, p, q);
+        massApply(m, w, p, q);
         double pq = 0.0;
         for (int l = 0; l < 3 * ns; ++l) pq += p[l] * q[l];
         if (!(pq > 0.0)) break;
@@ -385,8 +430,8 @@ static void velocities(wsModel *m, wsWork *w, double dtv, double c)
     for (int i = 0; i < nn; ++i) {
         /* a tied slave's translation follows its face (wsTie_Velocities); its
          * rotations are its own */
-        int slave = wsTie_IsSlave(m, i);
-        if (!freeNode(m, i) && !slave) continue;
+        if (!w->moves[i]) continue;
+        int slave = !w->free[i] && wsTie_IsSlave(m, i);
         double h = dtv * phi, vr[3] = {0, 0, 0};
         if (relative) {
             double px = m->x[i] - m->hub.c[0], pz = m->z[i] - m->hub.c[2];
@@ -469,23 +514,39 @@ static void energies(wsModel *m, wsWork *w, double dtv, int first)
             dv[3 * j + 1] = m->vy[i] - w->voy[i];
             dv[3 * j + 2] = m->vz[i] - w->voz[i];
         }
-        massApply(m, dv, w->mdv);
+        massApply(m, w, dv, w->mdv);
+        double vp[3 * 8];
         for (int e = 0; e < m->nsms; ++e) {
-            int a0 = m->smsStart[e], a1 = m->smsStart[e + 1];
-            double mean[3] = {0, 0, 0}, sum = 0.0;
-            for (int a = a0; a < a1; ++a) {
-                int i = m->smsPointNode[a];
-                double v[3] = {m->vx[i], m->vy[i], m->vz[i]}, vo[3] = {w->vox[i], w->voy[i], w->voz[i]};
-                for (int k = 0; k < 3; ++k) mean[k] += (first ? vo[k] : 0.5 * (vo[k] + v[k])) / (a1 - a0);
-            }
-            for (int a = a0; a < a1; ++a) {
-                int i = m->smsPointNode[a];
-                double v[3] = {m->vx[i], m->vy[i], m->vz[i]}, vo[3] = {w->vox[i], w->voy[i], w->voz[i]};
-                for (int k = 0; k < 3; ++k) {
-                    double d = (first ? vo[k] : 0.5 * (vo[k] + v[k])) - mean[k];
-                    sum += d * d;
+            int a0 = m->smsStart[e], a1 = m->smsStart[e + 1], np = a1 - a0;
+            /* x / n is x * (1 / n) exactly when n is a power of two (a shell's
+             * 4, a hexahedron's 8): the multiply, else the division */
+            double n = (double)np, mean[3] = {0, 0, 0}, sum = 0.0;
+            for (int a = 0; a < np; ++a) {
+                int i = m->smsPointNode[a0 + a];
+                double *p = vp + 3 * a;
+                if (first) {
+                    p[0] = w->vox[i];
+                    p[1] = w->voy[i];
+                    p[2] = w->voz[i];
+                } else {
+                    p[0] = 0.5 * (w->vox[i] + m->vx[i]);
+                    p[1] = 0.5 * (w->voy[i] + m->vy[i]);
+                    p[2] = 0.5 * (w->voz[i] + m->vz[i]);
                 }
             }
+            if ((np & (np - 1)) == 0) {
+                double inv = 1.0 / n;
+                for (int a = 0; a < np; ++a)
+                    for (int k = 0; k < 3; ++k) mean[k] += vp[3 * a + k] * inv;
+            } else {
+                for (int a = 0; a < np; ++a)
+                    for (int k = 0; k < 3; ++k) mean[k] += vp[3 * a + k] / n;
+            }
+            for (int a = 0; a < np; ++a)
+                for (int k = 0; k < 3; ++k) {
+                    double d = vp[3 * a + k] - mean[k];
+                    sum += d * d;
+                }
             ke += 0.5 * m->smsMu[e] * sum;
         }
     }
@@ -505,13 +566,12 @@ static void energies(wsModel *m, wsWork *w, double dtv, int first)
         double pe = dw * (w->fex[i] * vm[0] + w->fey[i] * vm[1] + w->fez[i] * vm[2]);
         work += pe;
         wabs += fabs(pe);
-        double r[3] = {0, 0, 0};
+        double r[3] = {0, 0, 0}, mdv[3];
+        int l = m->nsms > 0 ? m->smsOf[i] : -1, fixed = w->fixed[i];
+        for (int k = 0; k < 3; ++k) mdv[k] = l >= 0 ? w->mdv[3 * l + k] : mi * (vn[k] - vo[k]);
         for (int k = 0; k < 3; ++k) {
-            int l = m->nsms > 0 ? m->smsOf[i] : -1;
-            double mdv = l >= 0 ? w->mdv[3 * l + k] : mi * (vn[k] - vo[k]);
-            double g = mdv / dtv - f[k];
-            int fixed = m->hubNode[i] || (m->fixMask[i] & (1 << k));
-            if (fixed)
+            double g = mdv[k] / dtv - f[k];
+            if (fixed & (1 << k))
                 r[k] = g;
             else if (!slave)
                 damp -= dw * g * vm[k]; /* a slave's force moved to its face */
@@ -535,8 +595,7 @@ static void energies(wsModel *m, wsWork *w, double dtv, int first)
             double rr[3] = {0, 0, 0};
             for (int k = 0; k < 3; ++k) {
                 double g = j * (wn[k] - wo[k]) / dtv - mo[k];
-                int fixed = m->hubNode[i] || (m->fixMask[i] & (1 << (k + 3)));
-                if (fixed)
+                if (fixed & (1 << (k + 3)))
                     rr[k] = g;
                 else
                     damp -= dw * g * wm[k];
