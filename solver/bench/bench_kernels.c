@@ -109,8 +109,7 @@ int main(int argc, char **argv)
     }
     /* the kernels' inputs gathered as the solver gathers them */
     double *hexX = malloc((size_t)m->nhex * 24 * sizeof(double)), *hexF = malloc((size_t)m->nhex * 24 * sizeof(double));
-    double *shX = malloc((size_t)m->nshell * 12 * sizeof(double)),
-           *shR = malloc((size_t)m->nshell * 36 * sizeof(double));
+    double *shX = malloc((size_t)m->nshell * 12 * sizeof(double)), *nodeR = malloc((size_t)m->nn * 9 * sizeof(double));
     double *shF = malloc((size_t)m->nshell * 12 * sizeof(double)),
            *shM = malloc((size_t)m->nshell * 12 * sizeof(double));
     for (int h = 0; h < m->nhex; ++h)
@@ -127,7 +126,7 @@ int main(int argc, char **argv)
             shX[12 * k + 3 * a] = m->x[i];
             shX[12 * k + 3 * a + 1] = m->y[i];
             shX[12 * k + 3 * a + 2] = m->z[i];
-            wsQuatToMatrix(q, shR + 36 * k + 9 * a);
+            wsQuatToMatrix(q, nodeR + 9 * i);
         }
     double eHex = 0.0, eShell = 0.0;
     for (int r = 0; r < repeats; ++r) {
@@ -150,8 +149,10 @@ int main(int argc, char **argv)
             eShell = 0.0;
             for (int k = 0; k < m->nshell; ++k) {
                 double en;
-                wsShell4_Force(shX + 12 * k, shR + 36 * k, m->shXl + 12 * k, m->shE0 + 9 * k,
-                               m->shK + WS_SHELL4_PACKED * k, shF + 12 * k, shM + 12 * k, &en);
+                const int *n = m->shNode + 4 * k;
+                const double *const rn[4] = {nodeR + 9 * n[0], nodeR + 9 * n[1], nodeR + 9 * n[2], nodeR + 9 * n[3]};
+                wsShell4_Force(shX + 12 * k, rn, m->shXl + 12 * k, m->shE0 + 9 * k, m->shK + WS_SHELL4_PACKED * k,
+                               shF + 12 * k, shM + 12 * k, &en);
                 eShell += en;
             }
         }
@@ -173,7 +174,7 @@ int main(int argc, char **argv)
     free(hexX);
     free(hexF);
     free(shX);
-    free(shR);
+    free(nodeR);
     free(shF);
     free(shM);
     free(us);

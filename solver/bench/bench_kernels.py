@@ -16,6 +16,14 @@ Builds ``bench_kernels.c`` against the solver's objects, writes the bench's mane
   level (misses x 64 B).
 - ``--peak``: builds and runs ``peak.c`` (the core's clock, peak GFLOP/s, read bandwidth)
   and prints the fraction of each ceiling the kernels reach.
+- ``--step``: the same counts for the whole explicit step, on the solver itself: wheelsim
+  runs the bench's maneuver deck shortened to 0.01 s of settling and 0.01 s of drive under
+  callgrind with its cache simulation (this core's L1, a 2 MB L2 as last level), collecting
+  only inside ``wsModel_Step`` and ``wsModel_Move`` (what one step does, without the
+  model's set-up or the output); per element-step: instructions, flops, bytes beyond L2,
+  for the whole step, for the kernels inside it and for each function that takes more
+  than 2 % of the step's instructions. libm's instructions (``sin``, ``cos``, ``atan2``
+  of the rotations and the contact) are counted as instructions, not flops.
 
 Usage::
 
@@ -30,7 +38,9 @@ from __future__ import annotations
 
 import argparse
 import collections
+import json
 import re
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -58,6 +68,8 @@ def parse_args(argv=None):
     parser.add_argument("--evaluations", type=int, default=20, help="internal-force passes per repeat")
     parser.add_argument("--count", action="store_true", help="count instructions, flops and bytes with valgrind")
     parser.add_argument("--peak", action="store_true", help="measure the core's ceilings (peak.c) and the fractions")
+    parser.add_argument("--step", action="store_true", help="count the whole step of the solver with valgrind")
+    parser.add_argument("--solver", type=Path, default=SOLVER / "build" / "wheelsim", help="the solver --step runs")
     parser.add_argument("--no-build", action="store_true", help="do not run make -C solver first")
     parser.add_argument("--keep", type=Path, help="keep the deck, programs and valgrind outputs here")
     return parser.parse_args(argv)
@@ -214,6 +226,84 @@ def cachegrind_bytes(program, deck, workdir, calls):
     return {k: 64.0 * (s["DLmr"] + s["DLmw"]) / (calls[k] * 7 / 3) for k, s in sums.items()}
 
 
+def step_counts(binary, workdir, repeat):
+    """Whole step of wheelsim on the shortened maneuver deck: per element-step, the
+    instructions, flops and bytes beyond L2 of the step, of its kernels and of its
+    largest functions (callgrind with cache simulation, collected in the step only)."""
+    wheel = wheel_mesh(**THESIS_MESH)
+    meshio.write(workdir / "wheel.inp", wheel.mesh, file_format="abaqus")
+    policy = dict(POLICY["maneuver"], settle_time=0.01, real_drive_time=0.04, real_ramp=0.04, real_startup=0.0)
+    deck = workdir / "step.deck"
+    deck.write_text(scenario_deck("maneuver", **policy, tied_band=True, extra_control=", EQUILIBRIUM_CHECK=NO"))
+    out, outdir = workdir / "callgrind.step.out", workdir / "step_run"
+    subprocess.run(
+        [
+            "valgrind",
+            "--tool=callgrind",
+            "--dump-instr=yes",
+            "--compress-pos=no",
+            "--compress-strings=no",
+            "--cache-sim=yes",
+            f"--LL={L2_BYTES},16,64",
+            "--toggle-collect=wsModel_Step",
+            "--toggle-collect=wsModel_Move",
+            f"--callgrind-out-file={out}",
+            str(binary),
+            str(deck),
+            "-o",
+            str(outdir),
+        ],
+        check=True,
+        capture_output=True,
+    )
+    steps = json.loads((outdir / "summary.json").read_text())["steps"] + 1  # steps 0..N
+    code = disassembly(binary)
+    events, fn, ob, skip = None, None, "", False
+    per_fn = collections.defaultdict(lambda: [0, 0, 0])  # instructions, flops, bytes beyond L2
+    for line in out.read_text().splitlines():
+        if line.startswith("events:"):
+            events = line.split()[1:]
+            continue
+        if line.startswith(("fn=", "ob=")):
+            fn, ob = (line[3:], ob) if line.startswith("fn=") else (fn, line[3:])
+            continue
+        if line.startswith("calls="):
+            skip = True  # the next cost line is the call's inclusive cost
+            continue
+        if not line.startswith("0x") or fn is None:
+            continue
+        if skip:
+            skip = False
+            continue
+        fields = line.split()
+        values = dict(zip(events, (int(v) for v in fields[2:])))
+        t = per_fn[fn if ob.endswith("wheelsim") else f"{fn} ({Path(ob).name})"]
+        t[0] += values.get("Ir", 0)
+        t[2] += 64 * (values.get("DLmr", 0) + values.get("DLmw", 0))
+        if ob.endswith("wheelsim"):
+            t[1] += flops_of(*code.get(int(fields[0], 16), ("", "")))[0] * values.get("Ir", 0)
+    n = steps * (wheel.n_hex + wheel.n_shell)
+    total = [sum(t[q] for t in per_fn.values()) / n for q in range(3)]
+    kernels = [sum(t[q] for f, t in per_fn.items() if f.startswith(tuple(KERNELS.values()))) / n for q in range(3)]
+    print(f"whole step: {steps} steps of {wheel.n_hex + wheel.n_shell} elements")
+    print("per element-step          instructions    flops  bytes beyond L2  flops/byte")
+    for label, c in (("whole step", total), ("kernels in it", kernels)):
+        print(f"{label:24s} {c[0]:12.0f} {c[1]:8.0f} {c[2]:16.0f} {c[1] / c[2]:11.2f}")
+    for f, t in sorted(per_fn.items(), key=lambda kv: -kv[1][0]):
+        if t[0] / n >= 0.02 * total[0]:
+            print(f"  {f[:22]:22s} {t[0] / n:12.0f} {t[1] / n:8.0f} {t[2] / n:16.0f}")
+    # the time of the same run without valgrind: the step's phases of the solver's profile
+    phases = ("gather", "kernel", "scatter", "contact", "accelerations", "boundary", "update")
+    times = []
+    for _ in range(repeat):
+        subprocess.run([str(binary), str(deck), "-o", str(outdir)], check=True, capture_output=True)
+        profile = json.loads((outdir / "summary.json").read_text())["profile"]
+        times.append(1e6 * sum(profile[p] for p in phases) / n)
+    us = statistics.median(times)
+    print(f"whole step (the profile's phases but measure and output), median of {repeat}: {us:.3f} us/element-step")
+    return dict(flops=total[1], bytes=total[2], us=us)
+
+
 def run_peak(workdir):
     program = workdir / "peak"
     subprocess.run(["cc", "-O2", "-mavx2", "-mfma", str(SOLVER / "bench" / "peak.c"), "-o", str(program)], check=True)
@@ -243,6 +333,7 @@ def main(argv=None):
         k: float(re.search(rf"{label}.*?median ([\d.]+)", timing).group(1))
         for k, label in (("all", "solver kernel phase"), ("hexahedron", "hexahedron kernel"), ("shell", "shell kernel"))
     }
+    step = step_counts(args.solver, workdir, args.repeat) if args.step else None
     if not (args.count or args.peak):
         return 0
     counts = callgrind_counts(program, deck, workdir)
@@ -279,6 +370,15 @@ def main(argv=None):
             f"solver kernel phase: {gflops:.2f} GFLOP/s, {gbs:.1f} GB/s; roofline at "
             f"{mean['flops'] / mean['bytes']:.2f} flop/byte: {roof:.1f} GFLOP/s, reached {100 * gflops / roof:.0f} %"
         )
+        if step:
+            gflops, gbs = step["flops"] / (step["us"] * 1e3), step["bytes"] / (step["us"] * 1e3)
+            intensity = step["flops"] / step["bytes"]
+            roof = min(peak["mul_add_gflops"], intensity * peak["bandwidth_gbs"])
+            print(
+                f"whole step: {gflops:.2f} GFLOP/s = {100 * gflops / peak['mul_add_gflops']:.0f} % of the multiply+add "
+                f"peak, {gbs:.1f} GB/s; roofline at {intensity:.2f} flop/byte: {roof:.1f} GFLOP/s, reached "
+                f"{100 * gflops / roof:.0f} %"
+            )
     return 0
 
 

@@ -14,7 +14,7 @@
 
 struct wsWork {
     double *hexX, *hexF;                                /* gathered coordinates, element forces (24 per) */
-    double *shX, *shR, *shF, *shM;                      /* shells: 12, 36, 12, 12 per */
+    double *shX, *shF, *shM;                            /* shells: 12, 12, 12 per */
     double *bmX, *bmR, *bmF, *bmM;                      /* beams: 6, 18, 6, 6 per */
     double *vox, *voy, *voz, *wox, *woy, *woz;          /* velocities at n-1/2 */
     double *fex, *fey, *fez, *mex, *mey, *mez;          /* external loads and gravity */
@@ -43,7 +43,6 @@ wsWork *wsCreateWork(const wsModel *m)
     w->hexX = wsAlloc((size_t)m->nhex * 24, sizeof(double));
     w->hexF = wsAlloc((size_t)m->nhex * 24, sizeof(double));
     w->shX = wsAlloc((size_t)m->nshell * 12, sizeof(double));
-    w->shR = wsAlloc((size_t)m->nshell * 36, sizeof(double));
     w->shF = wsAlloc((size_t)m->nshell * 12, sizeof(double));
     w->shM = wsAlloc((size_t)m->nshell * 12, sizeof(double));
     w->bmX = wsAlloc((size_t)m->nbeam * 6, sizeof(double));
@@ -85,9 +84,9 @@ wsWork *wsCreateWork(const wsModel *m)
 void wsDestroyWork(wsWork *w)
 {
     if (!w) return;
-    double *a[] = {w->hexX, w->hexF,  w->shX, w->shR, w->shF, w->shM, w->bmX, w->bmR, w->bmF,   w->bmM, w->vox,
-                   w->voy,  w->voz,   w->wox, w->woy, w->woz, w->fex, w->fey, w->fez, w->mex,   w->mey, w->mez,
-                   w->acc,  w->nodeR, w->cgX, w->cgR, w->cgZ, w->cgP, w->cgQ, w->mdv, w->cgPrev};
+    double *a[] = {w->hexX, w->hexF, w->shX,   w->shF, w->shM, w->bmX, w->bmR, w->bmF, w->bmM, w->vox,
+                   w->voy,  w->voz,  w->wox,   w->woy, w->woz, w->fex, w->fey, w->fez, w->mex, w->mey,
+                   w->mez,  w->acc,  w->nodeR, w->cgX, w->cgR, w->cgZ, w->cgP, w->cgQ, w->mdv, w->cgPrev};
     for (size_t k = 0; k < sizeof a / sizeof a[0]; ++k) wsFree(a[k]);
     wsFree(w->free);
     wsFree(w->moves);
@@ -169,7 +168,6 @@ wsStatus wsModel_InternalForces(wsModel *m, wsWork *w)
             w->shX[12 * s + 3 * a] = m->x[n[a]];
             w->shX[12 * s + 3 * a + 1] = m->y[n[a]];
             w->shX[12 * s + 3 * a + 2] = m->z[n[a]];
-            memcpy(w->shR + 36 * s + 9 * a, w->nodeR + 9 * n[a], 9 * sizeof(double));
         }
     }
     for (int b = 0; b < m->nbeam; ++b) {
@@ -195,8 +193,11 @@ wsStatus wsModel_InternalForces(wsModel *m, wsWork *w)
         ie += m->hexEnergy[h];
     }
     for (int s = 0; s < m->nshell; ++s) {
-        if (wsShell4_Force(w->shX + 12 * s, w->shR + 36 * s, m->shXl + 12 * s, m->shE0 + 9 * s,
-                           m->shK + WS_SHELL4_PACKED * s, w->shF + 12 * s, w->shM + 12 * s, &m->shEnergy[s]) &&
+        const int *n = m->shNode + 4 * s;
+        const double *const rn[4] = {w->nodeR + 9 * n[0], w->nodeR + 9 * n[1], w->nodeR + 9 * n[2],
+                                     w->nodeR + 9 * n[3]};
+        if (wsShell4_Force(w->shX + 12 * s, rn, m->shXl + 12 * s, m->shE0 + 9 * s, m->shK + WS_SHELL4_PACKED * s,
+                           w->shF + 12 * s, w->shM + 12 * s, &m->shEnergy[s]) &&
             bad < 0) {
             bad = s;
             badType = 1;

@@ -255,8 +255,55 @@ void wsMassFactor_Solve(wsMassFactor *f, double *b)
     const double *L = f->L;
     double *y = f->work;
     for (int i = 0; i < n; ++i) memcpy(y + 3 * i, b + 3 * f->perm[i], 3 * sizeof(double));
-    /* L y = b, row by row */
-    for (int i = 0; i < n; ++i) {
+    /* L y = b, row by row, two rows at a time: each row's sum is one chain of
+     * dependent subtractions, and two chains run side by side. Row i+1's
+     * terms in y_k, k < i, are taken alongside row i's, in the same order as
+     * alone, and its term in y_i last, once y_i is known */
+    int i0 = 0;
+    for (; i0 + 1 < n; i0 += 2) {
+        int i = i0, j = i0 + 1, fi = f->first[i], fj = f->first[j];
+        long oi = f->off[i], oj = f->off[j];
+        int c = fi > fj ? fi : fj;
+        if (c > i) c = i;
+        double s0 = y[3 * i], s1 = y[3 * i + 1], s2 = y[3 * i + 2];
+        double t0 = y[3 * j], t1 = y[3 * j + 1], t2 = y[3 * j + 2];
+        for (int k = fi; k < c; ++k) {
+            double l = L[oi + k];
+            s0 -= l * y[3 * k];
+            s1 -= l * y[3 * k + 1];
+            s2 -= l * y[3 * k + 2];
+        }
+        for (int k = fj; k < c; ++k) {
+            double l = L[oj + k];
+            t0 -= l * y[3 * k];
+            t1 -= l * y[3 * k + 1];
+            t2 -= l * y[3 * k + 2];
+        }
+        for (int k = c; k < i; ++k) {
+            double l = L[oi + k], lj = L[oj + k], y0 = y[3 * k], y1 = y[3 * k + 1], y2 = y[3 * k + 2];
+            s0 -= l * y0;
+            s1 -= l * y1;
+            s2 -= l * y2;
+            t0 -= lj * y0;
+            t1 -= lj * y1;
+            t2 -= lj * y2;
+        }
+        double id = f->invDiag[i];
+        y[3 * i] = s0 * id;
+        y[3 * i + 1] = s1 * id;
+        y[3 * i + 2] = s2 * id;
+        if (fj <= i) {
+            double l = L[oj + i];
+            t0 -= l * y[3 * i];
+            t1 -= l * y[3 * i + 1];
+            t2 -= l * y[3 * i + 2];
+        }
+        id = f->invDiag[j];
+        y[3 * j] = t0 * id;
+        y[3 * j + 1] = t1 * id;
+        y[3 * j + 2] = t2 * id;
+    }
+    for (int i = i0; i < n; ++i) {
         long oi = f->off[i];
         double s0 = y[3 * i], s1 = y[3 * i + 1], s2 = y[3 * i + 2];
         for (int k = f->first[i]; k < i; ++k) {

@@ -253,7 +253,7 @@ void wsShell4_Pack(const double K[576], float packed[WS_SHELL4_PACKED])
     for (int a = 0; a < 4; ++a) packed[q++] = (float)K[(6 * a + 5) * 24 + 6 * a + 5];
 }
 
-WS_KERNEL int wsShell4_Force(const double x[12], const double Rn[36], const double Xl[12], const double E0[9],
+WS_KERNEL int wsShell4_Force(const double x[12], const double *const Rn[4], const double Xl[12], const double E0[9],
                              const float K[WS_SHELL4_PACKED], double f[12], double mo[12], double *energy)
 {
     /* corotational: frame E from the current nodes, local displacement
@@ -268,7 +268,7 @@ WS_KERNEL int wsShell4_Force(const double x[12], const double Rn[36], const doub
     for (int k = 0; k < 3; ++k)
         for (int a = 0; a < 4; ++a) r[k][a] = x[3 * a + k] - xc[k];
     for (int k = 0; k < 9; ++k)
-        for (int a = 0; a < 4; ++a) rn[k][a] = Rn[9 * a + k];
+        for (int a = 0; a < 4; ++a) rn[k][a] = Rn[a][k];
     for (int k = 0; k < 3; ++k)
         for (int a = 0; a < 4; ++a)
             u[k][a] = (Ec[3 * k] * r[0][a] + Ec[3 * k + 1] * r[1][a] + Ec[3 * k + 2] * r[2][a]) - Xl[3 * a + k];

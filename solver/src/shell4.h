@@ -23,8 +23,9 @@ void wsShell4_Pack(const double K[576], float packed[WS_SHELL4_PACKED]);
 /* Rotary inertia per unit nodal mass (m^2). */
 double wsShell4_RotaryFactor(double area, double t);
 /* Internal force and moment (what the element exerts on its nodes).
- * x: current coordinates; Rn: nodal rotations (4 x 9). Out f (12), mo (12). */
-int wsShell4_Force(const double x[12], const double Rn[36], const double Xl[12], const double E0[9],
+ * x: current coordinates; Rn: each node's rotation matrix (9, row-major),
+ * read where the step keeps them once per node. Out f (12), mo (12). */
+int wsShell4_Force(const double x[12], const double *const Rn[4], const double Xl[12], const double E0[9],
                    const float K[WS_SHELL4_PACKED], double f[12], double mo[12], double *energy);
 
 #endif
