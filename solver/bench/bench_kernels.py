@@ -277,10 +277,11 @@ def step_counts(binary, workdir, repeat):
             continue
         fields = line.split()
         values = dict(zip(events, (int(v) for v in fields[2:])))
-        t = per_fn[fn if ob.endswith("wheelsim") else f"{fn} ({Path(ob).name})"]
+        own = Path(ob).resolve() == binary.resolve()
+        t = per_fn[fn if own else f"{fn} ({Path(ob).name})"]
         t[0] += values.get("Ir", 0)
         t[2] += 64 * (values.get("DLmr", 0) + values.get("DLmw", 0))
-        if ob.endswith("wheelsim"):
+        if own:
             t[1] += flops_of(*code.get(int(fields[0], 16), ("", "")))[0] * values.get("Ir", 0)
     n = steps * (wheel.n_hex + wheel.n_shell)
     total = [sum(t[q] for t in per_fn.values()) / n for q in range(3)]

@@ -19,7 +19,6 @@ struct wsWork {
     double *vox, *voy, *voz, *wox, *woy, *woz;          /* velocities at n-1/2 */
     double *fex, *fey, *fez, *mex, *mey, *mez;          /* external loads and gravity */
     double hubVo[3], hubWo;                             /* hub velocity and spin at n-1/2 */
-    double *acc;                                        /* 3 x nn accelerations */
     double *nodeR;                                      /* 9 per node with rotations: its rotation matrix */
     double *cgX, *cgR, *cgZ, *cgP, *cgQ, *mdv, *cgPrev; /* 3 per selectively scaled node */
     /* per node, constant over a run (masses, supports and ties are set up
@@ -52,7 +51,6 @@ wsWork *wsCreateWork(const wsModel *m)
     double **a[] = {&w->vox, &w->voy, &w->voz, &w->wox, &w->woy, &w->woz,
                     &w->fex, &w->fey, &w->fez, &w->mex, &w->mey, &w->mez};
     for (size_t k = 0; k < sizeof a / sizeof a[0]; ++k) *a[k] = wsAlloc((size_t)m->nn, sizeof(double));
-    w->acc = wsAlloc(3 * (size_t)m->nn, sizeof(double));
     w->nodeR = wsAlloc(9 * (size_t)m->nn, sizeof(double));
     double **b[] = {&w->cgX, &w->cgR, &w->cgZ, &w->cgP, &w->cgQ, &w->mdv, &w->cgPrev};
     for (size_t k = 0; k < sizeof b / sizeof b[0]; ++k) *b[k] = wsAlloc(3 * (size_t)m->nsmsNodes, sizeof(double));
@@ -84,9 +82,9 @@ wsWork *wsCreateWork(const wsModel *m)
 void wsDestroyWork(wsWork *w)
 {
     if (!w) return;
-    double *a[] = {w->hexX, w->hexF, w->shX,   w->shF, w->shM, w->bmX, w->bmR, w->bmF, w->bmM, w->vox,
-                   w->voy,  w->voz,  w->wox,   w->woy, w->woz, w->fex, w->fey, w->fez, w->mex, w->mey,
-                   w->mez,  w->acc,  w->nodeR, w->cgX, w->cgR, w->cgZ, w->cgP, w->cgQ, w->mdv, w->cgPrev};
+    double *a[] = {w->hexX, w->hexF,  w->shX, w->shF, w->shM, w->bmX, w->bmR, w->bmF, w->bmM,   w->vox,
+                   w->voy,  w->voz,   w->wox, w->woy, w->woz, w->fex, w->fey, w->fez, w->mex,   w->mey,
+                   w->mez,  w->nodeR, w->cgX, w->cgR, w->cgZ, w->cgP, w->cgQ, w->mdv, w->cgPrev};
     for (size_t k = 0; k < sizeof a / sizeof a[0]; ++k) wsFree(a[k]);
     wsFree(w->free);
     wsFree(w->moves);
@@ -320,19 +318,15 @@ static void massApply(const wsModel *m, wsWork *w, const double *x, double *y)
     }
 }
 
-/* Accelerations a = M^-1 f of the free nodes (component-major 3 x nn):
- * lumped division, and for the nodes of selectively scaled elements the
- * exact solve with the Cholesky factor of the constant mass matrix, or
- * without one a Jacobi-preconditioned conjugate gradient warm started from
- * the previous step, to a relative residual cgTol. */
-static void accelerations(wsModel *m, wsWork *w)
+/* Accelerations a = M^-1 f of the nodes of selectively scaled elements (3
+ * per local node, in w->cgX): the exact solve with the Cholesky factor of
+ * the constant mass matrix, or without one a Jacobi-preconditioned conjugate
+ * gradient warm started from the previous step, to a relative residual
+ * cgTol. The other free nodes' lumped f / m is taken in the velocity update. */
+static void smsAccelerations(wsModel *m, wsWork *w)
 {
-    int nn = m->nn, ns = m->nsmsNodes;
-    double *a = w->acc;
+    int ns = m->nsmsNodes;
     const double *f[3] = {m->fx, m->fy, m->fz};
-    const unsigned char *isFree = w->free;
-    for (int k = 0; k < 3; ++k)
-        for (int i = 0; i < nn; ++i) a[k * nn + i] = isFree[i] ? f[k][i] / m->mass[i] : 0.0;
     if (m->nsms == 0) return;
     if (m->massFactor) {
         double *b = w->cgX;
@@ -341,10 +335,6 @@ static void accelerations(wsModel *m, wsWork *w)
             for (int k = 0; k < 3; ++k) b[3 * j + k] = f[k][i];
         }
         wsMassFactor_Solve(m->massFactor, b);
-        for (int j = 0; j < ns; ++j) {
-            int i = m->smsGlobal[j];
-            for (int k = 0; k < 3; ++k) a[k * nn + i] = b[3 * j + k];
-        }
         return;
     }
     double *x = w->cgX, *r = w->cgR, *z = w->cgZ, *p = w->cgP, *q = w->cgQ;
@@ -394,10 +384,6 @@ static void accelerations(wsModel *m, wsWork *w)
         for (int l = 0; l < 3 * ns; ++l) p[l] = z[l] + beta * p[l];
         m->cgIterations++;
     }
-    for (int j = 0; j < ns; ++j) {
-        int i = m->smsGlobal[j];
-        for (int k = 0; k < 3; ++k) a[k * nn + i] = x[3 * j + k];
-    }
 }
 
 /* v^{n+1/2} from v^{n-1/2} under f and the damping force -c m v, integrated
@@ -422,8 +408,9 @@ static void velocities(wsModel *m, wsWork *w, double dtv, double c)
         m->mz[i] = m->miz[i] + w->mez[i];
     }
     wsTie_GatherForces(m);
-    accelerations(m, w);
+    smsAccelerations(m, w);
     int nn = m->nn;
+    const int *smsOf = m->nsms > 0 ? m->smsOf : NULL;
     /* in the drive phase the damping acts on the motion relative to the hub's
      * rigid-body velocity field v_r = v_hub + w_hub x (x - c), so it calms
      * vibrations without dragging the rolling, sliding wheel */
@@ -441,9 +428,21 @@ static void velocities(wsModel *m, wsWork *w, double dtv, double c)
             vr[2] = m->hub.v[2] - m->hub.w * px;
         }
         if (!slave) {
-            m->vx[i] = vr[0] + decay * (m->vx[i] - vr[0]) + h * w->acc[i];
-            m->vy[i] = vr[1] + decay * (m->vy[i] - vr[1]) + h * w->acc[nn + i];
-            m->vz[i] = vr[2] + decay * (m->vz[i] - vr[2]) + h * w->acc[2 * nn + i];
+            /* a free node: lumped f / m, or its selectively scaled solve */
+            int l = smsOf ? smsOf[i] : -1;
+            double a[3];
+            if (l >= 0) {
+                a[0] = w->cgX[3 * l];
+                a[1] = w->cgX[3 * l + 1];
+                a[2] = w->cgX[3 * l + 2];
+            } else {
+                a[0] = m->fx[i] / m->mass[i];
+                a[1] = m->fy[i] / m->mass[i];
+                a[2] = m->fz[i] / m->mass[i];
+            }
+            m->vx[i] = vr[0] + decay * (m->vx[i] - vr[0]) + h * a[0];
+            m->vy[i] = vr[1] + decay * (m->vy[i] - vr[1]) + h * a[1];
+            m->vz[i] = vr[2] + decay * (m->vz[i] - vr[2]) + h * a[2];
         }
         if (m->hasRot[i] && m->jrot[i] > 0.0) {
             /* isotropic rotary inertia: J w' = M (no gyroscopic term) */
