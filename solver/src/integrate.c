@@ -235,12 +235,11 @@ wsStatus wsModel_InternalForces(wsModel *m, wsWork *w)
 static void externalForces(wsModel *m, wsWork *w, double t)
 {
     double g = m->control.gravity * wsModel_LoadFactor(m, t);
-    for (int i = 0; i < m->nn; ++i) {
-        w->fex[i] = w->fey[i] = 0.0;
-        /* gravity on the physical mass: mass scaling must not add weight */
-        w->fez[i] = -g * m->massPhys[i];
-        w->mex[i] = w->mey[i] = w->mez[i] = 0.0;
-    }
+    /* gravity on the physical mass: mass scaling must not add weight */
+    for (int i = 0; i < m->nn; ++i) w->fez[i] = -g * m->massPhys[i];
+    /* the other components are zero from the allocation on unless loads add to them */
+    if (m->nload == 0) return;
+    for (int i = 0; i < m->nn; ++i) w->fex[i] = w->fey[i] = w->mex[i] = w->mey[i] = w->mez[i] = 0.0;
     for (int k = 0; k < m->nload; ++k) {
         const wsLoad *l = &m->load[k];
         const wsSet *set = &m->mesh.sets[l->set];
