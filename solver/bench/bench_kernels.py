@@ -55,8 +55,9 @@ sys.path.insert(0, str(REPO / "tests" / "solver"))
 from wheel_model import POLICY, THESIS_MESH, scenario_deck, wheel_mesh  # noqa: E402  (test-side mesh generator)
 
 KERNELS = {"hexahedron": "wsHex8_Force", "shell": "wsShell4_Force"}
-# floating-point arithmetic mnemonics (AVX forms); the lanes come from the register width
-FLOP_OPS = re.compile(r"^v(add|sub|mul|div|sqrt|min|max)(s|p)d$")
+# floating-point arithmetic mnemonics, AVX (the kernels' clones) and SSE (the rest of the
+# step) forms; the lanes come from the register width
+FLOP_OPS = re.compile(r"^v?(add|sub|mul|div|sqrt|min|max)(s|p)d$")
 FMA_OPS = re.compile(r"^vf(n?)m(add|sub)(132|213|231)(s|p)d$")
 NOT_FLOPS = {"min", "max"}  # comparisons: counted apart
 L2_BYTES = 2 * 1024 * 1024
@@ -257,6 +258,24 @@ def step_counts(binary, workdir, repeat):
         capture_output=True,
     )
     steps = json.loads((outdir / "summary.json").read_text())["steps"] + 1  # steps 0..N
+    n = steps * (wheel.n_hex + wheel.n_shell)
+    print(f"whole step: {steps} steps of {wheel.n_hex + wheel.n_shell} elements")
+    total = print_step_counts(out, binary, n)
+    # the time of the same run without valgrind: the step's phases of the solver's profile
+    phases = ("gather", "kernel", "scatter", "contact", "accelerations", "boundary", "update")
+    times = []
+    for _ in range(repeat):
+        subprocess.run([str(binary), str(deck), "-o", str(outdir)], check=True, capture_output=True)
+        profile = json.loads((outdir / "summary.json").read_text())["profile"]
+        times.append(1e6 * sum(profile[p] for p in phases) / n)
+    us = statistics.median(times)
+    print(f"whole step (the profile's phases but measure and output), median of {repeat}: {us:.3f} us/element-step")
+    return dict(flops=total[1], bytes=total[2], us=us)
+
+
+def print_step_counts(out, binary, n):
+    """Print the step's counts per element-step from callgrind's output ``out`` of
+    ``binary`` over ``n`` element-steps; return the whole step's (instructions, flops, bytes)."""
     code = disassembly(binary)
     events, fn, ob, skip = None, None, "", False
     per_fn = collections.defaultdict(lambda: [0, 0, 0])  # instructions, flops, bytes beyond L2
@@ -283,26 +302,15 @@ def step_counts(binary, workdir, repeat):
         t[2] += 64 * (values.get("DLmr", 0) + values.get("DLmw", 0))
         if own:
             t[1] += flops_of(*code.get(int(fields[0], 16), ("", "")))[0] * values.get("Ir", 0)
-    n = steps * (wheel.n_hex + wheel.n_shell)
     total = [sum(t[q] for t in per_fn.values()) / n for q in range(3)]
     kernels = [sum(t[q] for f, t in per_fn.items() if f.startswith(tuple(KERNELS.values()))) / n for q in range(3)]
-    print(f"whole step: {steps} steps of {wheel.n_hex + wheel.n_shell} elements")
     print("per element-step          instructions    flops  bytes beyond L2  flops/byte")
     for label, c in (("whole step", total), ("kernels in it", kernels)):
         print(f"{label:24s} {c[0]:12.0f} {c[1]:8.0f} {c[2]:16.0f} {c[1] / c[2]:11.2f}")
     for f, t in sorted(per_fn.items(), key=lambda kv: -kv[1][0]):
         if t[0] / n >= 0.02 * total[0]:
             print(f"  {f[:22]:22s} {t[0] / n:12.0f} {t[1] / n:8.0f} {t[2] / n:16.0f}")
-    # the time of the same run without valgrind: the step's phases of the solver's profile
-    phases = ("gather", "kernel", "scatter", "contact", "accelerations", "boundary", "update")
-    times = []
-    for _ in range(repeat):
-        subprocess.run([str(binary), str(deck), "-o", str(outdir)], check=True, capture_output=True)
-        profile = json.loads((outdir / "summary.json").read_text())["profile"]
-        times.append(1e6 * sum(profile[p] for p in phases) / n)
-    us = statistics.median(times)
-    print(f"whole step (the profile's phases but measure and output), median of {repeat}: {us:.3f} us/element-step")
-    return dict(flops=total[1], bytes=total[2], us=us)
+    return total
 
 
 def run_peak(workdir):

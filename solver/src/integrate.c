@@ -29,9 +29,9 @@ struct wsWork {
     /* selective mass matrix: a point's value depends on its node only (a
      * tied node's face weights are the same in all its elements), so
      * massApply interpolates each node once: the points that come first for
-     * their node, and for every point the one it copies */
+     * their node, and for every point the index of its node among them */
     int nsmsUnique, *smsUnique, *smsPointFirst;
-    double *smsP; /* 3 per point: the interpolated values */
+    double *smsP; /* 3 per such node: the interpolated values */
 };
 
 static int freeNode(const wsModel *m, int i) { return m->active[i] && !m->hubNode[i] && m->mass[i] > 0.0; }
@@ -65,16 +65,16 @@ wsWork *wsCreateWork(const wsModel *m)
     int points = m->nsms > 0 ? m->smsStart[m->nsms] : 0, *firstOf = wsAlloc((size_t)m->nn + 1, sizeof(int));
     w->smsUnique = wsAlloc((size_t)points + 1, sizeof(int));
     w->smsPointFirst = wsAlloc((size_t)points + 1, sizeof(int));
-    w->smsP = wsAlloc(3 * (size_t)points + 1, sizeof(double));
     for (int i = 0; i < m->nn; ++i) firstOf[i] = -1;
     for (int a = 0; a < points; ++a) {
         int i = m->smsPointNode[a];
         if (firstOf[i] < 0) {
-            firstOf[i] = a;
+            firstOf[i] = w->nsmsUnique;
             w->smsUnique[w->nsmsUnique++] = a;
         }
         w->smsPointFirst[a] = firstOf[i];
     }
+    w->smsP = wsAlloc(3 * (size_t)w->nsmsUnique + 1, sizeof(double));
     wsFree(firstOf);
     return w;
 }
@@ -266,7 +266,7 @@ static void massApply(const wsModel *m, wsWork *w, const double *x, double *y)
     double *xp = w->smsP;
     for (int u = 0; u < w->nsmsUnique; ++u) {
         int a = w->smsUnique[u];
-        double *p = xp + 3 * a;
+        double *p = xp + 3 * u;
         int r0 = m->smsPairStart[a], r1 = m->smsPairStart[a + 1];
         if (r1 - r0 == 1) {
             const double *x0 = x + 3 * m->smsPairLocal[r0];
