@@ -1,7 +1,7 @@
-/* Tied interfaces: *TIE, NSET=slaves, ELSET=hexahedra [, TOLERANCE=d].
+/* Tied interfaces: *TIE, NSET=slaves, ELSET=hexahedra or shells [, TOLERANCE=d].
  *
- * Each slave node is bound to the boundary face of the ELSET's hexahedra that it
- * lies on: its position and velocity are the bilinear interpolation of the
+ * Each slave node is bound to the boundary face of the ELSET's hexahedra (or to
+ * the ELSET's shell, a shell being its own face) that it lies on: its position and velocity are the bilinear interpolation of the
  * face's four nodes at the slave's point (xi, eta), weights N_a. The constraint
  * is kinematic: the slave's translational mass and every force on it (elements,
  * contact, loads, gravity) go to the face's nodes by the same weights, so the
@@ -29,7 +29,9 @@ static int cmpTieFace(const void *a, const void *b)
     return 0;
 }
 
-/* Boundary faces of the hexahedra of an element set (faces not shared by two of them). */
+/* Boundary faces of the hexahedra of an element set (faces not shared by two of
+ * them), and each shell of the set as one face (a lattice's struts end on the
+ * tread band's shells). */
 static wsStatus boundaryFaces(wsModel *m, const wsCard *c, const wsSet *set, TieFace **out, int *nout)
 {
     static const int hf[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
@@ -37,13 +39,20 @@ static wsStatus boundaryFaces(wsModel *m, const wsCard *c, const wsSet *set, Tie
     int nf = 0;
     for (int q = 0; q < set->n; ++q) {
         int e = set->idx[q];
+        const int *en = m->mesh.elemNode + 8 * e;
+        if (m->mesh.elemType[e] == ws_elemShell4) {
+            for (int a = 0; a < 4; ++a) f[nf].node[a] = f[nf].key[a] = en[a];
+            wsSort4(f[nf].key);
+            ++nf;
+            continue;
+        }
         if (m->mesh.elemType[e] != ws_elemHex8) {
             wsFree(f);
             return wsCard_Error(&m->deck, c,
-                                "ELSET holds element %ld, which is not a hexahedron (only hexahedra can be tied to)",
+                                "ELSET holds element %ld, which is neither a hexahedron nor a shell (only those can be "
+                                "tied to)",
                                 m->mesh.elemLabel[e]);
         }
-        const int *en = m->mesh.elemNode + 8 * e;
         for (int k = 0; k < 6; ++k) {
             for (int a = 0; a < 4; ++a) f[nf].node[a] = f[nf].key[a] = en[hf[k][a]];
             wsSort4(f[nf].key);
@@ -164,7 +173,10 @@ static wsStatus tieCard(wsModel *m, const wsCard *c, unsigned char *isMaster)
     FaceGeo *geo = faceGeometry(m, f, nf, tol);
     unsigned char *onElems = wsAlloc((size_t)m->nn, 1);
     for (int q = 0; q < elems->n; ++q)
-        for (int a = 0; a < 8; ++a) onElems[m->mesh.elemNode[8 * elems->idx[q] + a]] = 1;
+        for (int a = 0; a < 8; ++a) {
+            int n = m->mesh.elemNode[8 * elems->idx[q] + a];
+            if (n >= 0) onElems[n] = 1; /* a shell's last four entries are unused (-1) */
+        }
     wsTie *t = &m->tie;
     t->node = wsRealloc(t->node, (size_t)(t->n + slaves->n), sizeof(int));
     t->master = wsRealloc(t->master, (size_t)(t->n + slaves->n) * 4, sizeof(int));

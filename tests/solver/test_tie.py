@@ -164,7 +164,7 @@ def test_tied_block_keeps_mass_and_energy_through_an_impact(case):
     "change, message",
     [
         ("far", "is on no boundary face of ELSET BAR"),
-        ("shell-master", "which is not a hexahedron"),
+        ("shell-master", "is a node of ELSET PLATE itself"),
         ("own-node", "is a node of ELSET BAR itself"),
         ("boundary", "has a *BOUNDARY and cannot also be tied"),
     ],

@@ -23,3 +23,7 @@ properties:
     description: Cell optimisation (thesis section 6.2, Appendix B).
     $ref: "cells.schema.yaml"
     default: {}
+  verification:
+    description: Verification (thesis section 6.3) - lattice wheels modelled strut by strut.
+    $ref: "verification.schema.yaml"
+    default: {}

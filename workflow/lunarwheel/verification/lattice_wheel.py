@@ -1,0 +1,343 @@
+"""Lattice wheel: a fitted unit cell tessellated through the annulus between hub and tread.
+
+The homogeneous wheel of the component stage stands for a lattice; this module builds that
+lattice strut by strut, as wheelsim beams (solver/DECK.md, ``B31``), so the wheel can be
+simulated directly (thesis section 6.3.1, Figure 6.7).
+
+Arrangements, as the cell stage and the deck's material axes assume them:
+
+* ``cylindrical``: the cell's z is radial, x circumferential, y axial (the deck's mapping of
+  the design's axes onto CYLINDRICAL material axes, :mod:`lunarwheel.component.deck`). The
+  annulus holds a whole number of cells in each direction: ``n_r`` per layer radially,
+  ``n_theta`` around, ``n_y`` across, each the nearest count to the fitted cell size, so no
+  strut is clipped; struts are chords between mapped nodes. The circumferential cell length
+  grows with the radius (by D_w / D_h from hub to tread): a cylindrical lattice with a
+  constant count around cannot keep its cell shape; the counts are set at the mid radius.
+* ``cartesian``: cells of the fitted size aligned with x, y, z, centred on the hub axis;
+  struts are clipped at the hub and tread circles. A node closer to a circle than a quarter
+  of the cell's shortest strut is first moved radially onto it, so no clipped piece is
+  shorter than that (a short beam would set the stable step).
+
+Ends: nodes on the hub circle join the rigid hub (set ``HUB``; the hub holds their
+rotations too, a clamped end); nodes on the tread circle (set ``STRUT_TREAD``) are tied to
+the tread band's shells (``*TIE``: pinned, they follow the shell's translation), unless
+they fall on a band node, which they then share. The band
+is a layer of 4-node shells on the tread circle, its nodes the contact nodes (``TREAD``).
+Graded wheels take one cell per equal-thickness radial layer (cylindrical only: the layers
+share the counts around and across, so the nodes of their common face coincide and merge).
+
+Each strut keeps its cell strut's section: element set ``S<layer>_<k>`` holds the copies of
+strut ``k`` of layer ``layer``'s cell (its name in ``strut_names``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from itertools import product
+
+import meshio
+import numpy as np
+
+__all__ = ["LatticeWheel", "build_lattice_wheel", "cell_counts", "ARRANGEMENTS"]
+
+ARRANGEMENTS = ("cylindrical", "cartesian")
+_SNAP = 0.25  # nodes within this fraction of the shortest cell strut of a circle move onto it
+
+
+@dataclass
+class LatticeWheel:
+    """A lattice wheel and what it is made of.
+
+    Attributes
+    ----------
+    mesh : meshio.Mesh
+        Points (m), ``line`` cells (struts) then ``quad`` cells (band), point sets ``HUB``,
+        ``TREAD``, ``STRUT_TREAD``, cell sets ``S<layer>_<k>`` and ``BAND``.
+    strut_layer, strut_index : ndarray of int
+        For every strut element: its layer (0 innermost) and cell strut.
+    strut_names : dict
+        ``"S<layer>_<k>"`` -> the cell strut's name.
+    counts : list of dict
+        Per layer: ``n_r``, ``n_theta``, ``n_y`` (cylindrical) or ``n_x``, ``n_y``, ``n_z``
+        (cartesian), and ``cell`` (the cell edges used, m).
+    centring_node : int or None
+        A hub node used by no element that puts the hub set's centroid on the wheel axis
+        (the hub centre is the centroid of ``HUB``, solver/DECK.md).
+    """
+
+    mesh: meshio.Mesh
+    strut_layer: np.ndarray
+    strut_index: np.ndarray
+    strut_names: dict
+    arrangement: str
+    geometry: dict = field(default_factory=dict)
+    counts: list = field(default_factory=list)
+    centring_node: int | None = None
+
+    @property
+    def struts(self):
+        """Node pairs of the strut elements, shape (n, 2)."""
+        return self.mesh.cells[0].data
+
+    @property
+    def band(self):
+        """Node quadruples of the band shells, shape (m, 4)."""
+        return self.mesh.cells[1].data
+
+    def strut_lengths(self):
+        """Strut element lengths (m)."""
+        p = self.mesh.points
+        return np.linalg.norm(p[self.struts[:, 1]] - p[self.struts[:, 0]], axis=1)
+
+
+class _Nodes:
+    """Nodes merged by position (keys rounded to 1e-9 of the wheel size)."""
+
+    def __init__(self, scale):
+        self.scale = scale
+        self.index = {}
+        self.points = []
+
+    def add(self, x):
+        key = tuple(np.round(np.asarray(x) / self.scale, 9))
+        if key not in self.index:
+            self.index[key] = len(self.points)
+            self.points.append(np.asarray(x, dtype=float))
+        return self.index[key]
+
+
+def cell_counts(box, r_in, r_out, width, arrangement, n_theta_y=None):
+    """Whole cell counts that fill a layer, and the cell edges they imply (m).
+
+    Cylindrical: ``n_r`` radially over ``r_out - r_in``, ``n_theta`` around at the mid
+    radius, ``n_y`` across ``width``; ``n_theta_y`` imposes the last two (graded wheels).
+    Cartesian: ``n_y`` across the width; x and z keep the fitted edges.
+    """
+    box = np.asarray(box, dtype=float)
+    n_y = max(1, int(round(width / box[1])))
+    if arrangement == "cartesian":
+        return {"n_y": n_y, "cell": [float(box[0]), width / n_y, float(box[2])]}
+    n_r = max(1, int(round((r_out - r_in) / box[2])))
+    r_mid = 0.5 * (r_in + r_out)
+    n_theta = max(3, int(round(2.0 * np.pi * r_mid / box[0])))
+    if n_theta_y is not None:
+        n_theta, n_y = n_theta_y
+    return {
+        "n_r": n_r,
+        "n_theta": n_theta,
+        "n_y": n_y,
+        "cell": [2.0 * np.pi * r_mid / n_theta, width / n_y, (r_out - r_in) / n_r],
+    }
+
+
+def _cell_struts(lattice, box):
+    """Start and end of every cell strut in a cell of edges ``box`` (m), nodes scaled from
+    the fitted cell, the start node wrapped into the cell."""
+    frac = lattice.nodes / lattice.box
+    base = np.mod(frac, 1.0)
+    wrap = np.round(frac - base).astype(int)
+    a = base[lattice.ends[:, 0]]
+    b = base[lattice.ends[:, 1]] + lattice.shifts + wrap[lattice.ends[:, 1]] - wrap[lattice.ends[:, 0]]
+    return a * box, b * box
+
+
+def _cylindrical_layer(lattice, counts, r0, width, centre, nodes, planar):
+    """Struts of one cylindrical layer starting at radius ``r0``: (node pairs, cell strut)."""
+    box = np.array(counts["cell"])
+    n_t, n_y, n_r = counts["n_theta"], counts["n_y"], counts["n_r"]
+    period = n_t * box[0]
+    a_cell, b_cell = _cell_struts(lattice, box)
+    tol = 1e-9 * float(np.max(box))
+    top = np.array([np.inf, n_y * box[1], n_r * box[2]]) + tol
+    y_range = range(n_y) if planar else range(-1, n_y + 1)
+    offset = np.array([0.0, 0.5 * box[1] if planar else 0.0, 0.0])
+    pairs, index = [], []
+
+    def place(u):
+        theta = 2.0 * np.pi * (u[0] % period) / period
+        r = r0 + u[2]
+        return np.array([r * np.sin(theta), u[1] - 0.5 * width, centre[2] - r * np.cos(theta)])
+
+    for i, j, k in product(range(n_t), y_range, range(-1, n_r + 1)):
+        origin = np.array([i, j, k]) * box + offset
+        for s in range(lattice.n_struts):
+            a, b = a_cell[s] + origin, b_cell[s] + origin
+            lo, hi = np.minimum(a, b), np.maximum(a, b)
+            if lo[1] < -tol or lo[2] < -tol or hi[1] > top[1] or hi[2] > top[2]:
+                continue
+            pairs.append((nodes.add(_round_theta(place(a), centre)), nodes.add(_round_theta(place(b), centre))))
+            index.append(s)
+    return pairs, index
+
+
+def _round_theta(x, centre=None):
+    """Exact zeros at the bottom line (as the homogeneous mesh), so merged keys agree."""
+    x = x.copy()
+    if abs(x[0]) < 1e-15:
+        x[0] = 0.0
+    return x
+
+
+def _circle_crossings(qa, qd, radius):
+    """Parameters s in (0, 1) where |qa + s qd| = radius (x-z plane)."""
+    A = qd @ qd
+    B = 2.0 * qa @ qd
+    C = qa @ qa - radius**2
+    disc = B * B - 4.0 * A * C
+    if A <= 0.0 or disc <= 0.0:
+        return []
+    root = np.sqrt(disc)
+    return [s for s in ((-B - root) / (2 * A), (-B + root) / (2 * A)) if 1e-12 < s < 1 - 1e-12]
+
+
+def _cartesian_layer(lattice, counts, r_in, r_out, width, centre, nodes, planar):
+    """Struts of a Cartesian tessellation clipped to the annulus: (node pairs, cell strut)."""
+    box = np.array(counts["cell"])
+    n_y = counts["n_y"]
+    a_cell, b_cell = _cell_struts(lattice, box)
+    snap = _SNAP * float(np.min(np.linalg.norm(b_cell - a_cell, axis=1)))
+    tol = 1e-9 * float(np.max(box))
+    # Cells centred on the axis: the wheel's lattice is symmetric about x = 0 and the hub's
+    # horizontal plane (up to the cell's own symmetry).
+    nx = int(np.ceil(r_out / box[0])) + 1
+    nz = int(np.ceil(r_out / box[2])) + 1
+    y_range = range(n_y) if planar else range(-1, n_y + 1)
+    y_offset = 0.5 * box[1] if planar else 0.0
+    pairs, index = [], []
+
+    def snapped(p):
+        """Move a lattice node within ``snap`` of a circle onto it (x-z plane)."""
+        q = np.array([p[0] - centre[0], p[2] - centre[2]])
+        r = np.hypot(*q)
+        for target in (r_in, r_out):
+            if abs(r - target) < snap and r > 0.0:
+                q = q * target / r
+                return np.array([centre[0] + q[0], p[1], centre[2] + q[1]])
+        return p
+
+    for i, j, k in product(range(-nx, nx), y_range, range(-nz, nz)):
+        origin = np.array([i * box[0], j * box[1] + y_offset - 0.5 * width, k * box[2]]) + centre * [1, 0, 1]
+        origin -= 0.5 * box * [1, 0, 1]
+        for s in range(lattice.n_struts):
+            a, b = a_cell[s] + origin, b_cell[s] + origin
+            if min(a[1], b[1]) < -0.5 * width - tol or max(a[1], b[1]) > 0.5 * width + tol:
+                continue
+            a, b = snapped(a), snapped(b)
+            qa = np.array([a[0] - centre[0], a[2] - centre[2]])
+            qd = np.array([b[0] - a[0], b[2] - a[2]])
+            cuts = sorted(set([0.0, 1.0] + _circle_crossings(qa, qd, r_in) + _circle_crossings(qa, qd, r_out)))
+            for s0, s1 in zip(cuts[:-1], cuts[1:]):
+                mid = np.hypot(*(qa + 0.5 * (s0 + s1) * qd))
+                if not (r_in - tol <= mid <= r_out + tol):
+                    continue
+                p0, p1 = a + s0 * (b - a), a + s1 * (b - a)
+                pairs.append((nodes.add(p0), nodes.add(p1)))
+                index.append(s)
+    return pairs, index
+
+
+def _band(nodes, r_out, width, centre, circumferential, axial):
+    """Tread band shells on the tread circle (outward normals, as the homogeneous mesh)."""
+    angles = 2.0 * np.pi * np.arange(circumferential) / circumferential
+    ys = np.linspace(-0.5 * width, 0.5 * width, axial + 1)
+    grid = np.empty((circumferential, axial + 1), dtype=int)
+    for jj, t in enumerate(angles):
+        for kk, y in enumerate(ys):
+            grid[jj, kk] = nodes.add(_round_theta(np.array([r_out * np.sin(t), y, centre[2] - r_out * np.cos(t)]), centre))
+    quads = []
+    for jj in range(circumferential):
+        for kk in range(axial):
+            j1 = (jj + 1) % circumferential
+            quads.append((grid[jj, kk], grid[jj, kk + 1], grid[j1, kk + 1], grid[j1, kk]))
+    return np.array(quads), grid.ravel()
+
+
+def build_lattice_wheel(geometry, cells, arrangement="cylindrical", band_divisions=(64, 8)):
+    """Tessellate the cells through the wheel's annulus (see the module docstring).
+
+    Parameters
+    ----------
+    geometry : dict
+        ``D_w``, ``b_w``, ``D_h``, ``ground_gap`` (m), as the homogeneous mesh.
+    cells : sequence of Lattice
+        One cell per radial layer, innermost first (planar honeycombs lie in the x-z plane).
+    arrangement : {"cylindrical", "cartesian"}
+    band_divisions : (int, int)
+        Tread band shells around and across.
+
+    Raises
+    ------
+    ValueError
+        On an unknown arrangement, a graded Cartesian wheel, or a cell larger than a layer.
+    """
+    if arrangement not in ARRANGEMENTS:
+        raise ValueError(f"lattice wheel: arrangement {arrangement!r} is not one of {ARRANGEMENTS}")
+    cells = list(cells)
+    if not cells:
+        raise ValueError("lattice wheel: no cell given")
+    if arrangement == "cartesian" and len(cells) > 1:
+        raise ValueError("lattice wheel: graded (multi-layer) wheels need the cylindrical arrangement")
+    r_hub, r_out, width = geometry["D_h"] / 2.0, geometry["D_w"] / 2.0, geometry["b_w"]
+    centre = np.array([0.0, 0.0, r_out + geometry["ground_gap"]])
+    nodes = _Nodes(geometry["D_w"])
+    layer_t = (r_out - r_hub) / len(cells)
+    pairs, index, layer, counts = [], [], [], []
+    shared = None
+    for l, lattice in enumerate(cells):
+        r0, r1 = r_hub + l * layer_t, r_hub + (l + 1) * layer_t
+        if np.max(lattice.box) > layer_t and arrangement == "cylindrical":
+            raise ValueError(f"lattice wheel: layer {l + 1} is {layer_t:.4g} m thick, its cell {lattice.box} m is larger")
+        c = cell_counts(lattice.box, r0, r1, width, arrangement, shared)
+        if arrangement == "cylindrical":
+            shared = (c["n_theta"], c["n_y"])
+            p, s = _cylindrical_layer(lattice, c, r0, width, centre, nodes, lattice.planar)
+        else:
+            p, s = _cartesian_layer(lattice, c, r0, r1, width, centre, nodes, lattice.planar)
+        counts.append(c)
+        pairs += p
+        index += s
+        layer += [l] * len(p)
+    # One element per node pair: the face struts two layers share appear once.
+    seen, keep = set(), []
+    for e, (a, b) in enumerate(pairs):
+        key = (min(a, b), max(a, b))
+        if a != b and key not in seen:
+            seen.add(key)
+            keep.append(e)
+    struts = np.array([pairs[e] for e in keep])
+    strut_index = np.array([index[e] for e in keep])
+    strut_layer = np.array([layer[e] for e in keep])
+    used = np.unique(struts)
+    points = np.array(nodes.points)
+    radius = np.hypot(points[:, 0] - centre[0], points[:, 2] - centre[2])
+    tol = 1e-7 * geometry["D_w"]
+    hub = used[np.abs(radius[used] - r_hub) < tol]
+    tied = used[np.abs(radius[used] - r_out) < tol]
+    quads, tread = _band(nodes, r_out, width, centre, *band_divisions)
+    points = np.array(nodes.points)
+    # A strut end that falls on a band node shares it (rotations too); the others are tied.
+    tied = np.setdiff1d(tied, tread)
+    # Centring node: the hub set's centroid must be the wheel axis (the spin axis).
+    centring = None
+    offset = points[hub].sum(axis=0) - len(hub) * centre
+    if np.linalg.norm(offset) > 1e-12 * geometry["D_w"]:
+        centring = len(points)
+        points = np.vstack([points, centre - offset])
+        hub = np.append(hub, centring)
+    names = {}
+    cell_sets = {}
+    empty = np.array([], dtype=int)
+    for l, lattice in enumerate(cells):
+        for k in range(lattice.n_struts):
+            members = np.flatnonzero((strut_layer == l) & (strut_index == k))
+            if len(members):
+                names[f"S{l + 1}_{k}"] = lattice.names[k]
+                cell_sets[f"S{l + 1}_{k}"] = [members, empty]
+    cell_sets["BAND"] = [empty, np.arange(len(quads))]
+    mesh = meshio.Mesh(
+        points,
+        [meshio.CellBlock("line", struts), meshio.CellBlock("quad", quads)],
+        point_sets={"HUB": hub, "TREAD": tread, "STRUT_TREAD": tied},
+        cell_sets=cell_sets,
+    )
+    return LatticeWheel(mesh, strut_layer, strut_index, names, arrangement, dict(geometry), counts, centring)
