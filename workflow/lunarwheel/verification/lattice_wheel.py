@@ -90,22 +90,6 @@ class LatticeWheel:
         return np.linalg.norm(p[self.struts[:, 1]] - p[self.struts[:, 0]], axis=1)
 
 
-class _Nodes:
-    """Nodes merged by position (keys rounded to 1e-9 of the wheel size)."""
-
-    def __init__(self, scale):
-        self.scale = scale
-        self.index = {}
-        self.points = []
-
-    def add(self, x):
-        key = tuple(np.round(np.asarray(x) / self.scale, 9))
-        if key not in self.index:
-            self.index[key] = len(self.points)
-            self.points.append(np.asarray(x, dtype=float))
-        return self.index[key]
-
-
 def cell_counts(box, r_in, r_out, width, arrangement, n_theta_y=None):
     """Whole cell counts that fill a layer, and the cell edges they imply (m).
 
@@ -141,57 +125,56 @@ def _cell_struts(lattice, box):
     return a * box, b * box
 
 
-def _cylindrical_layer(lattice, counts, r0, width, centre, nodes, planar):
-    """Struts of one cylindrical layer starting at radius ``r0``: (node pairs, cell strut)."""
+def _copies(lattice, box, cells):
+    """Every cell strut copied into every cell of ``cells`` (integer indices, shape (C, 3)):
+    start and end points (m) relative to the tessellation's origin, and the cell strut."""
+    a_cell, b_cell = _cell_struts(lattice, box)
+    origins = np.asarray(cells, dtype=float) * box
+    a = (origins[:, None, :] + a_cell[None]).reshape(-1, 3)
+    b = (origins[:, None, :] + b_cell[None]).reshape(-1, 3)
+    return a, b, np.tile(np.arange(lattice.n_struts), len(origins))
+
+
+def _cylindrical_layer(lattice, counts, r0, width, centre, planar):
+    """Struts of one cylindrical layer starting at radius ``r0``: ends (m) and cell strut."""
     box = np.array(counts["cell"])
     n_t, n_y, n_r = counts["n_theta"], counts["n_y"], counts["n_r"]
     period = n_t * box[0]
-    a_cell, b_cell = _cell_struts(lattice, box)
     tol = 1e-9 * float(np.max(box))
-    top = np.array([np.inf, n_y * box[1], n_r * box[2]]) + tol
     y_range = range(n_y) if planar else range(-1, n_y + 1)
-    offset = np.array([0.0, 0.5 * box[1] if planar else 0.0, 0.0])
-    pairs, index = [], []
+    a, b, index = _copies(lattice, box, list(product(range(n_t), y_range, range(-1, n_r + 1))))
+    if planar:  # one honeycomb sheet in the middle of each cell's depth
+        a[:, 1] += 0.5 * box[1]
+        b[:, 1] += 0.5 * box[1]
+    # Whole struts inside the layer's closed block (radially and across; periodic around).
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    keep = (lo[:, 1] >= -tol) & (lo[:, 2] >= -tol) & (hi[:, 1] <= n_y * box[1] + tol) & (hi[:, 2] <= n_r * box[2] + tol)
 
     def place(u):
-        theta = 2.0 * np.pi * (u[0] % period) / period
-        r = r0 + u[2]
-        return np.array([r * np.sin(theta), u[1] - 0.5 * width, centre[2] - r * np.cos(theta)])
+        theta = 2.0 * np.pi * np.mod(u[:, 0], period) / period
+        r = r0 + u[:, 2]
+        return np.column_stack([r * np.sin(theta), u[:, 1] - 0.5 * width, centre[2] - r * np.cos(theta)])
 
-    for i, j, k in product(range(n_t), y_range, range(-1, n_r + 1)):
-        origin = np.array([i, j, k]) * box + offset
-        for s in range(lattice.n_struts):
-            a, b = a_cell[s] + origin, b_cell[s] + origin
-            lo, hi = np.minimum(a, b), np.maximum(a, b)
-            if lo[1] < -tol or lo[2] < -tol or hi[1] > top[1] or hi[2] > top[2]:
-                continue
-            pairs.append((nodes.add(_round_theta(place(a), centre)), nodes.add(_round_theta(place(b), centre))))
-            index.append(s)
-    return pairs, index
-
-
-def _round_theta(x, centre=None):
-    """Exact zeros at the bottom line (as the homogeneous mesh), so merged keys agree."""
-    x = x.copy()
-    if abs(x[0]) < 1e-15:
-        x[0] = 0.0
-    return x
+    return place(a[keep]), place(b[keep]), index[keep]
 
 
 def _circle_crossings(qa, qd, radius):
-    """Parameters s in (0, 1) where |qa + s qd| = radius (x-z plane)."""
-    A = qd @ qd
-    B = 2.0 * qa @ qd
-    C = qa @ qa - radius**2
+    """Parameters s in (0, 1) where |qa + s qd| = radius (x-z plane), NaN where none;
+    shape (n, 2)."""
+    A = np.einsum("ij,ij->i", qd, qd)
+    B = 2.0 * np.einsum("ij,ij->i", qa, qd)
+    C = np.einsum("ij,ij->i", qa, qa) - radius**2
     disc = B * B - 4.0 * A * C
-    if A <= 0.0 or disc <= 0.0:
-        return []
-    root = np.sqrt(disc)
-    return [s for s in ((-B - root) / (2 * A), (-B + root) / (2 * A)) if 1e-12 < s < 1 - 1e-12]
+    ok = (A > 0.0) & (disc > 0.0)
+    root = np.sqrt(np.where(ok, disc, 0.0))
+    s = np.column_stack([(-B - root), (-B + root)]) / (2.0 * np.where(ok, A, 1.0))[:, None]
+    s[~ok] = np.nan
+    s[(s <= 1e-12) | (s >= 1.0 - 1e-12)] = np.nan
+    return s
 
 
-def _cartesian_layer(lattice, counts, r_in, r_out, width, centre, nodes, planar):
-    """Struts of a Cartesian tessellation clipped to the annulus: (node pairs, cell strut)."""
+def _cartesian_layer(lattice, counts, r_in, r_out, width, centre, planar):
+    """Struts of a Cartesian tessellation clipped to the annulus: ends (m) and cell strut."""
     box = np.array(counts["cell"])
     n_y = counts["n_y"]
     a_cell, b_cell = _cell_struts(lattice, box)
@@ -202,54 +185,59 @@ def _cartesian_layer(lattice, counts, r_in, r_out, width, centre, nodes, planar)
     nx = int(np.ceil(r_out / box[0])) + 1
     nz = int(np.ceil(r_out / box[2])) + 1
     y_range = range(n_y) if planar else range(-1, n_y + 1)
-    y_offset = 0.5 * box[1] if planar else 0.0
-    pairs, index = [], []
+    a, b, index = _copies(lattice, box, list(product(range(-nx, nx), y_range, range(-nz, nz))))
+    shift = np.array([centre[0] - 0.5 * box[0], (0.5 * box[1] if planar else 0.0) - 0.5 * width, centre[2] - 0.5 * box[2]])
+    a, b = a + shift, b + shift
+    keep = (np.minimum(a[:, 1], b[:, 1]) >= -0.5 * width - tol) & (np.maximum(a[:, 1], b[:, 1]) <= 0.5 * width + tol)
+    a, b, index = a[keep], b[keep], index[keep]
 
     def snapped(p):
-        """Move a lattice node within ``snap`` of a circle onto it (x-z plane)."""
-        q = np.array([p[0] - centre[0], p[2] - centre[2]])
-        r = np.hypot(*q)
+        """Move lattice nodes within ``snap`` of a circle onto it (x-z plane)."""
+        # Rounded first: one node reached from two cells differs in its last bits, and at
+        # the snap distance those bits would decide differently (a dangling strut).
+        p = np.round(p, 12)
+        q = p[:, [0, 2]] - centre[[0, 2]]
+        r = np.hypot(q[:, 0], q[:, 1])
         for target in (r_in, r_out):
-            if abs(r - target) < snap and r > 0.0:
-                q = q * target / r
-                return np.array([centre[0] + q[0], p[1], centre[2] + q[1]])
-        return p
+            near = (np.abs(r - target) < snap) & (r > 0.0)
+            q[near] *= (target / r[near])[:, None]
+            r = np.where(near, target, r)
+        out = p.copy()
+        out[:, [0, 2]] = q + centre[[0, 2]]
+        return out
 
-    for i, j, k in product(range(-nx, nx), y_range, range(-nz, nz)):
-        origin = np.array([i * box[0], j * box[1] + y_offset - 0.5 * width, k * box[2]]) + centre * [1, 0, 1]
-        origin -= 0.5 * box * [1, 0, 1]
-        for s in range(lattice.n_struts):
-            a, b = a_cell[s] + origin, b_cell[s] + origin
-            if min(a[1], b[1]) < -0.5 * width - tol or max(a[1], b[1]) > 0.5 * width + tol:
-                continue
-            a, b = snapped(a), snapped(b)
-            qa = np.array([a[0] - centre[0], a[2] - centre[2]])
-            qd = np.array([b[0] - a[0], b[2] - a[2]])
-            cuts = sorted(set([0.0, 1.0] + _circle_crossings(qa, qd, r_in) + _circle_crossings(qa, qd, r_out)))
-            for s0, s1 in zip(cuts[:-1], cuts[1:]):
-                mid = np.hypot(*(qa + 0.5 * (s0 + s1) * qd))
-                if not (r_in - tol <= mid <= r_out + tol):
-                    continue
-                p0, p1 = a + s0 * (b - a), a + s1 * (b - a)
-                pairs.append((nodes.add(p0), nodes.add(p1)))
-                index.append(s)
-    return pairs, index
+    a, b = snapped(a), snapped(b)
+    qa = a[:, [0, 2]] - centre[[0, 2]]
+    qd = (b - a)[:, [0, 2]]
+    cuts = np.column_stack(
+        [np.zeros(len(a)), np.ones(len(a)), _circle_crossings(qa, qd, r_in), _circle_crossings(qa, qd, r_out)]
+    )
+    cuts = np.sort(cuts, axis=1)  # NaN last
+    starts, ends, which = [], [], []
+    for k in range(cuts.shape[1] - 1):
+        s0, s1 = cuts[:, k], cuts[:, k + 1]
+        valid = np.isfinite(s0) & np.isfinite(s1) & (s1 > s0 + 1e-12)
+        mid = np.hypot(*(qa + (0.5 * (s0 + s1))[:, None] * qd).T)
+        valid &= (mid >= r_in - tol) & (mid <= r_out + tol)
+        starts.append(a[valid] + s0[valid, None] * (b - a)[valid])
+        ends.append(a[valid] + s1[valid, None] * (b - a)[valid])
+        which.append(index[valid])
+    return np.concatenate(starts), np.concatenate(ends), np.concatenate(which)
 
 
-def _band(nodes, r_out, width, centre, circumferential, axial):
-    """Tread band shells on the tread circle (outward normals, as the homogeneous mesh)."""
+def _band_points(r_out, width, centre, circumferential, axial):
+    """Tread band nodes on the tread circle and its shells (outward normals, as the
+    homogeneous mesh), node indices local to the band."""
     angles = 2.0 * np.pi * np.arange(circumferential) / circumferential
     ys = np.linspace(-0.5 * width, 0.5 * width, axial + 1)
-    grid = np.empty((circumferential, axial + 1), dtype=int)
-    for jj, t in enumerate(angles):
-        for kk, y in enumerate(ys):
-            grid[jj, kk] = nodes.add(_round_theta(np.array([r_out * np.sin(t), y, centre[2] - r_out * np.cos(t)]), centre))
-    quads = []
-    for jj in range(circumferential):
-        for kk in range(axial):
-            j1 = (jj + 1) % circumferential
-            quads.append((grid[jj, kk], grid[jj, kk + 1], grid[j1, kk + 1], grid[j1, kk]))
-    return np.array(quads), grid.ravel()
+    tt, yy = np.meshgrid(angles, ys, indexing="ij")
+    points = np.column_stack([(r_out * np.sin(tt)).ravel(), yy.ravel(), (centre[2] - r_out * np.cos(tt)).ravel()])
+    grid = np.arange(circumferential * (axial + 1)).reshape(circumferential, axial + 1)
+    jj, kk = np.meshgrid(np.arange(circumferential), np.arange(axial), indexing="ij")
+    jj, kk = jj.ravel(), kk.ravel()
+    j1 = (jj + 1) % circumferential
+    quads = np.column_stack([grid[jj, kk], grid[jj, kk + 1], grid[j1, kk + 1], grid[j1, kk]])
+    return points, quads
 
 
 def build_lattice_wheel(geometry, cells, arrangement="cylindrical", band_divisions=(64, 8)):
@@ -279,9 +267,8 @@ def build_lattice_wheel(geometry, cells, arrangement="cylindrical", band_divisio
         raise ValueError("lattice wheel: graded (multi-layer) wheels need the cylindrical arrangement")
     r_hub, r_out, width = geometry["D_h"] / 2.0, geometry["D_w"] / 2.0, geometry["b_w"]
     centre = np.array([0.0, 0.0, r_out + geometry["ground_gap"]])
-    nodes = _Nodes(geometry["D_w"])
     layer_t = (r_out - r_hub) / len(cells)
-    pairs, index, layer, counts = [], [], [], []
+    starts, ends, index, layer, counts = [], [], [], [], []
     shared = None
     for l, lattice in enumerate(cells):
         r0, r1 = r_hub + l * layer_t, r_hub + (l + 1) * layer_t
@@ -290,31 +277,45 @@ def build_lattice_wheel(geometry, cells, arrangement="cylindrical", band_divisio
         c = cell_counts(lattice.box, r0, r1, width, arrangement, shared)
         if arrangement == "cylindrical":
             shared = (c["n_theta"], c["n_y"])
-            p, s = _cylindrical_layer(lattice, c, r0, width, centre, nodes, lattice.planar)
+            a, b, s = _cylindrical_layer(lattice, c, r0, width, centre, lattice.planar)
         else:
-            p, s = _cartesian_layer(lattice, c, r0, r1, width, centre, nodes, lattice.planar)
+            a, b, s = _cartesian_layer(lattice, c, r0, r1, width, centre, lattice.planar)
         counts.append(c)
-        pairs += p
-        index += s
-        layer += [l] * len(p)
+        starts.append(a)
+        ends.append(b)
+        index.append(s)
+        layer.append(np.full(len(s), l))
+    band_points, quads = _band_points(r_out, width, centre, *band_divisions)
+    # Nodes merged by position (keys rounded to 1e-9 of the wheel size), band nodes first
+    # in the key list so a strut end that falls on one shares it.
+    n_struts = sum(len(s) for s in index)
+    everything = np.vstack([band_points, *starts, *ends])
+    everything[np.abs(everything) < 1e-15] = 0.0
+    keys = np.round(everything / geometry["D_w"], 9)
+    _, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
+    inverse = inverse.ravel()
+    # Renumber in order of first appearance: band nodes keep 0..n_band-1.
+    order = np.argsort(first)
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    node_of = rank[inverse]
+    points = everything[first[order]]
+    n_band = len(band_points)
+    tread = node_of[:n_band]
+    pairs = np.column_stack([node_of[n_band : n_band + n_struts], node_of[n_band + n_struts :]])
+    strut_index = np.concatenate(index)
+    strut_layer = np.concatenate(layer)
     # One element per node pair: the face struts two layers share appear once.
-    seen, keep = set(), []
-    for e, (a, b) in enumerate(pairs):
-        key = (min(a, b), max(a, b))
-        if a != b and key not in seen:
-            seen.add(key)
-            keep.append(e)
-    struts = np.array([pairs[e] for e in keep])
-    strut_index = np.array([index[e] for e in keep])
-    strut_layer = np.array([layer[e] for e in keep])
+    sorted_pairs = np.sort(pairs, axis=1)
+    distinct = sorted_pairs[:, 0] != sorted_pairs[:, 1]
+    _, keep = np.unique(sorted_pairs[distinct], axis=0, return_index=True)
+    keep = np.flatnonzero(distinct)[np.sort(keep)]
+    struts, strut_index, strut_layer = pairs[keep], strut_index[keep], strut_layer[keep]
     used = np.unique(struts)
-    points = np.array(nodes.points)
     radius = np.hypot(points[:, 0] - centre[0], points[:, 2] - centre[2])
     tol = 1e-7 * geometry["D_w"]
     hub = used[np.abs(radius[used] - r_hub) < tol]
     tied = used[np.abs(radius[used] - r_out) < tol]
-    quads, tread = _band(nodes, r_out, width, centre, *band_divisions)
-    points = np.array(nodes.points)
     # A strut end that falls on a band node shares it (rotations too); the others are tied.
     tied = np.setdiff1d(tied, tread)
     # Centring node: the hub set's centroid must be the wheel axis (the spin axis).
