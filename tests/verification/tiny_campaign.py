@@ -9,9 +9,9 @@ import json
 
 import pandas as pd
 
-GEOMETRY = {"D_w": 0.2, "b_w": 0.04, "D_h": 0.1, "ground_gap": 0.001}
+GEOMETRY = {"D_w": 0.2, "b_w": 0.04, "D_h": 0.1, "ground_gap": 0.0001}
 COMPONENT = {
-    "simulation": {"settle_time": 0.05, "time_compression": 10.0, "history_points": 50},
+    "simulation": {"settle_time": 0.08, "time_compression": 2.0, "history_points": 50},
     "scenarios": {
         "maneuver": {"load": 10.0, "omega": 0.29, "vy": 0.3, "drive_distance": 0.01},
         "obstacle": {
