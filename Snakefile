@@ -17,10 +17,12 @@ include: "workflow/rules/solver_helpers.smk"
 include: "workflow/rules/system_helpers.smk"
 include: "workflow/rules/component_helpers.smk"
 include: "workflow/rules/cells_helpers.smk"
+include: "workflow/rules/verify_helpers.smk"
 include: "workflow/rules/solver.smk"
 include: "workflow/rules/system.smk"
 include: "workflow/rules/component.smk"
 include: "workflow/rules/cells.smk"
+include: "workflow/rules/verify.smk"
 include: "workflow/rules/report.smk"
 
 

@@ -95,13 +95,14 @@ def test_no_stage_imports_another():
 
 def test_shared_modules_import_no_stage():
     """config, atomic_io and wheelsim sit below the stages; above them are only the command
-    line and the thesis comparison, which computes the project's side of the thesis's tables
-    from the system and cell stages."""
+    line, the thesis comparison, which computes the project's side of the thesis's tables
+    from the system and cell stages, and the verification, which rebuilds the cells the cell
+    stage fitted and runs them in the component stage's scenarios."""
     above = {"lunarwheel.cli", "lunarwheel.thesis_comparison"}
     offending = [
         f"{module} imports {name}"
         for module, names in import_graph().items()
-        if not _stage(module) and module not in above
+        if not _stage(module) and module not in above and not module.startswith("lunarwheel.verification")
         for name in sorted(names)
         if _stage(name)
     ]

@@ -73,7 +73,9 @@ def test_each_row_carries_its_scenarios_objectives_and_their_errors(verified):
     assert obstacle["e_y2"] == pytest.approx(obstacle["rms_contact_area"] / TRADEOFF["rms_contact_area"] - 1)
     y = TARGETS["y_targets"]
     assert obstacle["e_sys_y3"] == pytest.approx(obstacle["max_torsional_deflection"] / y["torsional_deflection"] - 1)
-    assert maneuver["K_L_eq"] == pytest.approx(y["lateral_deflection"] * TARGETS["K_L"] / maneuver["max_lateral_deflection"])
+    assert maneuver["K_L_eq"] == pytest.approx(
+        y["lateral_deflection"] * TARGETS["K_L"] / maneuver["max_lateral_deflection"]
+    )
 
 
 def test_counts_utilisation_and_frames(verified):
@@ -95,7 +97,16 @@ def test_plots_are_drawn(verified, tmp_path):
     folder, _ = verified
     objectives, system = tmp_path / "objectives.png", tmp_path / "system.png"
     code = main(
-        ["verify", "plot", "--errors", str(folder / "errors.parquet"), "--objectives", str(objectives), "--system", str(system)]
+        [
+            "verify",
+            "plot",
+            "--errors",
+            str(folder / "errors.parquet"),
+            "--objectives",
+            str(objectives),
+            "--system",
+            str(system),
+        ]
     )
     assert code == 0 and objectives.stat().st_size > 1000 and system.stat().st_size > 1000
 

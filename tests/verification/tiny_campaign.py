@@ -45,13 +45,37 @@ def write_tiny_campaign(folder):
     paths = {name: folder / name for name in ("tradeoffs.parquet", "cells.parquet", "targets.json", "mesh.json")}
     pd.DataFrame([{"tradeoff": "MT", **TRADEOFF}]).to_parquet(paths["tradeoffs.parquet"])
     cells = [
-        {"tradeoff": "MT", "cell": "cubic", "material": "SS304", "fit": "all", "feasible": True, "e_s": 0.5,
-         "params": json.dumps(CELL_PARAMS), "rho_rel": 3 * 5e-4**2 / 0.02**2},
+        {
+            "tradeoff": "MT",
+            "cell": "cubic",
+            "material": "SS304",
+            "fit": "all",
+            "feasible": True,
+            "e_s": 0.5,
+            "params": json.dumps(CELL_PARAMS),
+            "rho_rel": 3 * 5e-4**2 / 0.02**2,
+        },
         # not verified: infeasible, and a single-property fit
-        {"tradeoff": "MT", "cell": "bcc", "material": "SS304", "fit": "all", "feasible": False, "e_s": 0.1,
-         "params": json.dumps(CELL_PARAMS), "rho_rel": 0.01},
-        {"tradeoff": "MT", "cell": "cubic", "material": "PP", "fit": "G_zx", "feasible": True, "e_s": 0.01,
-         "params": json.dumps(CELL_PARAMS), "rho_rel": 0.01},
+        {
+            "tradeoff": "MT",
+            "cell": "bcc",
+            "material": "SS304",
+            "fit": "all",
+            "feasible": False,
+            "e_s": 0.1,
+            "params": json.dumps(CELL_PARAMS),
+            "rho_rel": 0.01,
+        },
+        {
+            "tradeoff": "MT",
+            "cell": "cubic",
+            "material": "PP",
+            "fit": "G_zx",
+            "feasible": True,
+            "e_s": 0.01,
+            "params": json.dumps(CELL_PARAMS),
+            "rho_rel": 0.01,
+        },
     ]
     pd.DataFrame(cells).to_parquet(paths["cells.parquet"])
     paths["targets.json"].write_text(json.dumps(TARGETS))

@@ -17,7 +17,10 @@ STAGES = {
     "system": ("lunarwheel.system.cli", "system level: closed-form models, optima, fronts, sweeps (thesis ch. 4)"),
     "component": ("lunarwheel.component.cli", "component level: the NSGA-II campaign on wheelsim (thesis 6.1)"),
     "cells": ("lunarwheel.cells.cli", "cell optimisation: unit cells for the trade-off materials (thesis 6.2)"),
-    "verify": ("lunarwheel.verification.cli", "verification: lattice wheels strut by strut, errors e_k and q_k (thesis 6.3)"),
+    "verify": (
+        "lunarwheel.verification.cli",
+        "verification: lattice wheels strut by strut, errors e_k and q_k (thesis 6.3)",
+    ),
     "report": ("lunarwheel.report", "the campaign report: one self-contained HTML page"),
 }
 

@@ -186,7 +186,9 @@ def _cartesian_layer(lattice, counts, r_in, r_out, width, centre, planar):
     nz = int(np.ceil(r_out / box[2])) + 1
     y_range = range(n_y) if planar else range(-1, n_y + 1)
     a, b, index = _copies(lattice, box, list(product(range(-nx, nx), y_range, range(-nz, nz))))
-    shift = np.array([centre[0] - 0.5 * box[0], (0.5 * box[1] if planar else 0.0) - 0.5 * width, centre[2] - 0.5 * box[2]])
+    shift = np.array(
+        [centre[0] - 0.5 * box[0], (0.5 * box[1] if planar else 0.0) - 0.5 * width, centre[2] - 0.5 * box[2]]
+    )
     a, b = a + shift, b + shift
     keep = (np.minimum(a[:, 1], b[:, 1]) >= -0.5 * width - tol) & (np.maximum(a[:, 1], b[:, 1]) <= 0.5 * width + tol)
     a, b, index = a[keep], b[keep], index[keep]
@@ -273,7 +275,9 @@ def build_lattice_wheel(geometry, cells, arrangement="cylindrical", band_divisio
     for l, lattice in enumerate(cells):
         r0, r1 = r_hub + l * layer_t, r_hub + (l + 1) * layer_t
         if np.max(lattice.box) > layer_t and arrangement == "cylindrical":
-            raise ValueError(f"lattice wheel: layer {l + 1} is {layer_t:.4g} m thick, its cell {lattice.box} m is larger")
+            raise ValueError(
+                f"lattice wheel: layer {l + 1} is {layer_t:.4g} m thick, its cell {lattice.box} m is larger"
+            )
         c = cell_counts(lattice.box, r0, r1, width, arrangement, shared)
         if arrangement == "cylindrical":
             shared = (c["n_theta"], c["n_y"])

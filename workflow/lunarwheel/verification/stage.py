@@ -134,8 +134,14 @@ def _wheel_rows(row, tradeoff, settings, component_settings, targets, geometry, 
             "solver_version": solver_version(solver),
         }
         log.info(
-            "verify %s %s %s %s: %s, %s (%.1f s)", out["tradeoff"], out["cell"], out["material"], scenario,
-            out["status"], {c: objectives.get(c) for c in own}, wall,
+            "verify %s %s %s %s: %s, %s (%.1f s)",
+            out["tradeoff"],
+            out["cell"],
+            out["material"],
+            scenario,
+            out["status"],
+            {c: objectives.get(c) for c in own},
+            wall,
         )
         rows.append(out)
     return rows
@@ -184,7 +190,9 @@ def verify_campaign(settings, component_settings, tradeoffs, cells, targets, geo
         if row["tradeoff"] not in by_name.index:
             raise ValueError(f"cells.parquet: trade-off {row['tradeoff']!r} is not in tradeoffs.parquet")
         folder = Path(workdir) / f"{row['tradeoff']}_{row['cell']}_{row['material']}"
-        rows += _wheel_rows(row, by_name.loc[row["tradeoff"]], settings, component_settings, targets, geometry, solver, folder)
+        rows += _wheel_rows(
+            row, by_name.loc[row["tradeoff"]], settings, component_settings, targets, geometry, solver, folder
+        )
     if not rows:
         log.warning("verify: no feasible cell to verify")
     return pd.DataFrame(rows)

@@ -96,4 +96,3 @@ def strut_utilisation(pvd_path, wheel, cells, material, buckling_length_factor=1
             best_b = b[kb]
             out.update(buckling_utilisation=float(b[kb]), buckling_strut=f"{names[kb]}#{kb}", buckling_time=time)
     return out
-
