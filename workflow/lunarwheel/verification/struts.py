@@ -1,7 +1,7 @@
 """Peak strut utilisation of a directly modelled lattice wheel, from its ParaView frames.
 
-Each frame gives every node's displacement; a strut's axial force is ``N = E A (l - L) / L``
-from its chord length ``l`` against the reference ``L``. Utilisations, as the cell stage's
+Each frame gives every node's position and displacement; a strut's axial force is
+``N = E A (l - L) / L`` from its chord length ``l`` against the solver's reference ``L``. Utilisations, as the cell stage's
 feasibility rule defines them (:mod:`lunarwheel.cells.feasibility`):
 
 * yield: ``|N| / A / sigma_y`` - the axial stress only: the frames carry no rotations, so
@@ -68,11 +68,8 @@ def strut_utilisation(pvd_path, wheel, cells, material, buckling_length_factor=1
     series = frame_series(pvd_path) if Path(pvd_path).is_file() else []
     if not series:
         return out
-    reference = wheel.mesh.points
     ends = wheel.struts
-    L = np.linalg.norm(reference[ends[:, 1]] - reference[ends[:, 0]], axis=1)
     A, I = _sections(wheel, cells)
-    euler = np.pi**2 * material.E * I / (buckling_length_factor * L) ** 2
     names = np.empty(len(ends), dtype=object)
     for name, members in wheel.mesh.cell_sets.items():
         if name != "BAND":
@@ -81,9 +78,15 @@ def strut_utilisation(pvd_path, wheel, cells, material, buckling_length_factor=1
     for time, path in series:
         frame = meshio.read(path)
         u = frame.point_data["displacement"]
-        if len(u) != len(reference):
-            raise ValueError(f"{path}: {len(u)} nodes, the lattice mesh has {len(reference)}")
-        x = reference + u
+        if len(u) != len(wheel.mesh.points):
+            raise ValueError(f"{path}: {len(u)} nodes, the lattice mesh has {len(wheel.mesh.points)}")
+        # The solver's own reference: a tied strut end starts on its shell's facet, up to
+        # the facet's sagitta (0.3 mm on the thesis's tread) inside the circle; measured
+        # from the mesh, that shift alone would read as a 1 % strain.
+        x = frame.points
+        X = x - u
+        L = np.linalg.norm(X[ends[:, 1]] - X[ends[:, 0]], axis=1)
+        euler = np.pi**2 * material.E * I / (buckling_length_factor * L) ** 2
         l = np.linalg.norm(x[ends[:, 1]] - x[ends[:, 0]], axis=1)
         N = material.E * A * (l - L) / L
         y = np.abs(N) / A / material.sigma_y
