@@ -8,11 +8,27 @@ any rule is defined, so a bad config stops the run before any job starts.
 
 Errors are raised as :class:`ConfigError` with a message that names the key path, e.g.
 ``config key 'system.D_w_max': -0.6 is less than or equal to the minimum of 0``.
+
+Beyond JSON Schema, three rules make a config that validates one that can be trusted:
+
+- every number is finite: ``.nan`` and ``.inf`` pass JSON Schema's ``minimum`` and
+  ``maximum`` (every comparison with NaN is false), so they are refused here, by key;
+- an ``integer`` is an int: JSON Schema also accepts ``3.0`` and would hand a float to
+  code that counts with it;
+- a partial block inherits the default of the thing it names: a property whose default is
+  an object (``component.scenarios.obstacle``) fills the keys the config leaves out from
+  that object before the generic defaults of its sub-schema, so
+  ``obstacle: {load: 300.0}`` keeps the obstacle's own step height and speed.
+
+After the schema, the relations between keys of each stage
+(:mod:`lunarwheel.config_relations`) are checked, so the workflow refuses, when it loads,
+what every job would otherwise fail on (or, worse, run).
 """
 
 from __future__ import annotations
 
 import copy
+import math
 from pathlib import Path
 from typing import Any
 
@@ -20,6 +36,8 @@ import jsonschema
 import referencing
 import referencing.jsonschema
 import yaml
+
+from .config_relations import relation_violations
 
 __all__ = ["ConfigError", "SCHEMA_DIR", "load_config", "validate_config", "validate_section"]
 
@@ -67,11 +85,68 @@ def _with_defaults(validator_class):
     def set_defaults(validator, properties, instance, schema):
         if isinstance(instance, dict):
             for name, subschema in properties.items():
-                if "default" in subschema and name not in instance:
+                if "default" not in subschema:
+                    continue
+                if name not in instance:
                     instance[name] = copy.deepcopy(subschema["default"])
+                else:
+                    _inherit(instance[name], subschema["default"])
         yield from validate_properties(validator, properties, instance, schema)
 
-    return jsonschema.validators.extend(validator_class, {"properties": set_defaults})
+    # An integer is an int (not a bool, not 3.0), so every count reaches the code as one.
+    type_checker = validator_class.TYPE_CHECKER.redefine(
+        "integer", lambda checker, instance: isinstance(instance, int) and not isinstance(instance, bool)
+    )
+    return jsonschema.validators.extend(validator_class, {"properties": set_defaults}, type_checker=type_checker)
+
+
+def _inherit(given: Any, default: Any) -> None:
+    """Fill the keys a partial block leaves out from its own default, recursively.
+
+    Only mappings merge; a given list or scalar replaces its default whole.
+    """
+    if not (isinstance(given, dict) and isinstance(default, dict)):
+        return
+    for key, value in default.items():
+        if key not in given:
+            given[key] = copy.deepcopy(value)
+        else:
+            _inherit(given[key], value)
+
+
+def _non_finite(instance: Any, path: tuple = ()) -> tuple[tuple, float] | None:
+    """The path and value of the first NaN or infinite number in ``instance`` (or None)."""
+    if isinstance(instance, float) and not math.isfinite(instance):
+        return path, instance
+    if isinstance(instance, dict):
+        items = instance.items()
+    elif isinstance(instance, list):
+        items = enumerate(instance)
+    else:
+        return None
+    for key, value in items:
+        found = _non_finite(value, (*path, key))
+        if found:
+            return found
+    return None
+
+
+def _check_finite(instance: Any, prefix: tuple = ()) -> None:
+    found = _non_finite(instance, prefix)
+    if found:
+        path, value = found
+        name = ".".join(str(part) for part in path) or "<top>"
+        raise ConfigError(f"config key '{name}': {value} is not a finite number")
+
+
+def _check_relations(stage: str, section: Any) -> None:
+    """Raise the first violated relation between the keys of one stage's filled section."""
+    if not isinstance(section, dict):
+        return
+    violations = relation_violations(stage, section)
+    if violations:
+        key, message = violations[0]
+        raise ConfigError(f"config key '{stage}.{key}': {message}")
 
 
 def _key_path(error: jsonschema.ValidationError) -> str:
@@ -105,6 +180,7 @@ def validate_config(config: dict, schema_dir: Path | None = None) -> dict:
     top = _without_dialect(_load_yaml(schema_dir / TOP_SCHEMA))
     validator_class = _with_defaults(jsonschema.Draft202012Validator)
     validator = validator_class(top, registry=_registry(schema_dir))
+    _check_finite(config)
     # Validate twice: the first pass fills defaults, the second checks the filled config,
     # so a default that violates its own schema is caught as well.
     for _ in range(2):
@@ -112,6 +188,10 @@ def validate_config(config: dict, schema_dir: Path | None = None) -> dict:
         if errors:
             best = jsonschema.exceptions.best_match(errors)
             raise ConfigError(_key_path(best))
+    _check_finite(config)
+    if schema_dir == SCHEMA_DIR:  # the relations are those of the shipped schemas
+        for stage, section in config.items():
+            _check_relations(stage, section)
     return config
 
 
@@ -130,12 +210,16 @@ def validate_section(section: dict | None, stage: str, schema_dir: Path | None =
     schema = _without_dialect(_load_yaml(schema_dir / f"{stage}.schema.yaml"))
     validator = _with_defaults(jsonschema.Draft202012Validator)(schema)
     section = copy.deepcopy(section) if section else {}
+    _check_finite(section, (stage,))
     for _ in range(2):  # the first pass fills defaults, the second checks them
         errors = list(validator.iter_errors(section))
         if errors:
             best = jsonschema.exceptions.best_match(errors)
             best.path.appendleft(stage)
             raise ConfigError(_key_path(best))
+    _check_finite(section, (stage,))
+    if schema_dir == SCHEMA_DIR:  # the relations are those of the shipped schemas
+        _check_relations(stage, section)
     return section
 
 

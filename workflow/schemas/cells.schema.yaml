@@ -63,18 +63,23 @@ properties:
       - {cell: cuboctahedron, property: E_zz}
   t_min:
     type: number
-    description: Smallest strut thickness t_cell (m), eq 6.5.
+    description: Smallest strut thickness t_cell (m), eq 6.5; below t_max.
     exclusiveMinimum: 0
+    maximum: 0.1
     default: 0.00035
   t_max:
     type: number
     description: Largest strut thickness t_cell (m), eq 6.5.
     exclusiveMinimum: 0
+    maximum: 0.1
     default: 0.008
   cell_length_min:
     type: number
-    description: Smallest cell edge or wall length (m).
+    description: >
+      Smallest cell edge or wall length (m); below cell_length_max, or below
+      (D_w - D_h) / 10 when that is null.
     exclusiveMinimum: 0
+    maximum: 1
     default: 0.002
   cell_length_max:
     type: [number, "null"]
@@ -82,31 +87,37 @@ properties:
       Largest cell edge or wall length (m); null takes (D_w - D_h) / 10 of eq 6.5 from the
       system targets (or D_w, D_h below).
     exclusiveMinimum: 0
+    maximum: 1
     default: null
   D_w:
     type: number
     description: Wheel diameter (m) for the cell-size bound when no system targets exist.
     exclusiveMinimum: 0
+    maximum: 10
     default: 0.61
   D_h:
     type: number
-    description: Hub diameter (m) for the cell-size bound when no system targets exist.
+    description: Hub diameter (m) for the cell-size bound when no system targets exist; below D_w.
     exclusiveMinimum: 0
+    maximum: 10
     default: 0.3
   slenderness_min:
     type: number
     description: Smallest strut length over thickness (-), the validity limit of the beam model.
     minimum: 1
+    maximum: 1000
     default: 5
   yield_safety:
     type: number
     description: Safety factor on the strut von Mises stress against yield (-).
     minimum: 1
+    maximum: 100
     default: 1.0
   buckling_safety:
     type: number
     description: Safety factor on the compressive strut force against the Euler load (-).
     minimum: 1
+    maximum: 100
     default: 1.0
   buckling_length_factor:
     type: number
@@ -134,6 +145,7 @@ properties:
     type: integer
     description: Seed of the starts and of the envelope directions (-).
     minimum: 0
+    maximum: 4294967295
     default: 0
   envelope_directions:
     type: integer
@@ -153,11 +165,13 @@ properties:
         type: number
         description: Wheel load W_w (N), thesis Table 6-1.
         exclusiveMinimum: 0
+        maximum: 1.0e+6
         default: 490.5
       contact_area:
         type: number
         description: Contact patch area (m^2); 0.029 is the ML solution's patch (thesis 6.1.3).
         exclusiveMinimum: 0
+        maximum: 10
         default: 0.029
       friction:
         type: number

@@ -110,31 +110,31 @@ properties:
     properties:
       rho_rel:
         type: array
-        items: {type: number, minimum: 0, maximum: 1}
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
         minItems: 2
         maxItems: 2
-        description: Relative density bounds (-), eq 6.1 upper bound 0.91.
+        description: Relative density bounds (-), eq 6.1 upper bound 0.91; lower below upper.
         default: [0.01, 0.91]
       modulus:
         type: array
         items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12}
         minItems: 2
         maxItems: 2
-        description: Young's modulus bounds E_xx, E_yy, E_zz (Pa), eq 6.1 upper bound 1e+7 Pa.
+        description: Young's modulus bounds E_xx, E_yy, E_zz (Pa), eq 6.1 upper bound 1e+7 Pa; lower below upper.
         default: [1.0e+4, 1.0e+7]
       shear_modulus:
         type: array
         items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12}
         minItems: 2
         maxItems: 2
-        description: Shear modulus bounds G_xy, G_yz, G_zx (Pa), eq 6.1 upper bound 1e+7 Pa.
+        description: Shear modulus bounds G_xy, G_yz, G_zx (Pa), eq 6.1 upper bound 1e+7 Pa; lower below upper.
         default: [1.0e+4, 1.0e+7]
       poisson:
         type: array
         items: {type: number, minimum: -1, maximum: 1}
         minItems: 2
         maxItems: 2
-        description: Poisson's ratio bounds nu_xy, nu_yz, nu_zx (-), eq 6.1 [-0.5, 0.5].
+        description: Poisson's ratio bounds nu_xy, nu_yz, nu_zx (-), eq 6.1 [-0.5, 0.5]; lower below upper.
         default: [-0.5, 0.5]
   tread_band:
     type: object
@@ -155,6 +155,7 @@ properties:
       E:
         type: number
         exclusiveMinimum: 0
+        maximum: 1.0e+13
         description: Band Young's modulus (Pa), steel.
         default: 2.0e+11
       nu:
@@ -166,12 +167,16 @@ properties:
       density:
         type: number
         exclusiveMinimum: 0
+        maximum: 30000
         description: Band density (kg/m^3).
         default: 7850.0
   scenarios:
     type: object
     additionalProperties: false
-    description: The two drive scenarios of Table 6-1 (real, uncompressed values).
+    description: >
+      The two drive scenarios of Table 6-1 (real, uncompressed values). A scenario given in
+      part keeps the rest of its own default below (the obstacle its step, the manoeuvre its
+      lateral speed); only keys neither gives take the generic defaults of $defs/scenario.
     default: {}
     properties:
       maneuver:
@@ -208,11 +213,13 @@ properties:
       settle_damping:
         type: number
         minimum: 0
+        maximum: 1.0e+5
         description: Mass-proportional damping while settling (1/s).
         default: 60.0
       drive_damping:
         type: number
         minimum: 0
+        maximum: 1.0e+5
         description: >
           Damping of the motion relative to the hub while driving (1/s): it calms the
           vibrations the start-up ramp leaves without dragging the rolling, sliding wheel.
@@ -224,15 +231,21 @@ properties:
       drive_ramp_fraction:
         type: number
         minimum: 0
-        maximum: 1
+        exclusiveMaximum: 1
         description: >
-          Fraction of the drive time over which spin and velocity ramp up smoothly (-);
-          the objectives are measured after the ramp.
+          Fraction of the drive time over which spin and velocity ramp up smoothly (-),
+          below 1: the objectives are measured after the ramp.
         default: 0.2
       dt:
         type: number
         minimum: 0
-        description: Target time step for mass scaling (s); 0 = the stable step, no scaling.
+        maximum: 1
+        description: >
+          Target time step for mass scaling (s); 0 = the stable step, no scaling. Refused at
+          load when a scenario's run would need more than max_steps steps of it, or when even
+          the most favourable design of the design space (softest, densest) would get more
+          than the solver's MAX_ADDED_MASS (100 times the wheel's mass) added to the ring of
+          elements on the hub (a lower bound, lunarwheel.config_relations).
         default: 0.0
       contact_factor:
         type: number
@@ -256,6 +269,7 @@ properties:
       hub_mass:
         type: number
         minimum: 0
+        maximum: 1.0e+4
         description: Mass of the rigid hub (kg).
         default: 5.0
       energy_tol:
@@ -267,7 +281,8 @@ properties:
       max_steps:
         type: integer
         minimum: 1
-        description: Step limit of one run (-); a run needing more fails.
+        maximum: 2000000000
+        description: Step limit of one run (-); a run needing more fails (the solver's MAX_STEPS range).
         default: 5000000
       history_points:
         type: integer
@@ -278,6 +293,7 @@ properties:
       timeout:
         type: number
         exclusiveMinimum: 0
+        maximum: 1.0e+7
         description: Wall-clock limit of one evaluation (s); beyond it the run is a timeout.
         default: 7200.0
   algorithm:
@@ -296,7 +312,9 @@ properties:
         type: integer
         minimum: 1
         maximum: 10000000
-        description: Evaluation budget (-), Table 6-2 (rounded up to whole generations).
+        description: >
+          Evaluation budget (-), Table 6-2 (rounded up to whole generations); at least one
+          population.
         default: 1000
       seed:
         type: integer
@@ -307,6 +325,7 @@ properties:
       crossover_eta:
         type: number
         exclusiveMinimum: 0
+        maximum: 1000
         description: SBX distribution index (-), Table 6-2.
         default: 20.0
       crossover_probability:
@@ -318,6 +337,7 @@ properties:
       mutation_eta:
         type: number
         exclusiveMinimum: 0
+        maximum: 1000
         description: Polynomial mutation distribution index (-), Table 6-2.
         default: 20.0
       mutation_probability:
@@ -333,10 +353,11 @@ properties:
         default: 2
   hypervolume_reference:
     type: [array, "null"]
-    items: {type: number}
+    items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12}
     description: >
       Reference point of the progress hypervolume in objective units (m, 1/m^2, rad for
-      wheelsim; - for zdt1); null = [0.2, 1000, 0.2] (wheelsim) or [1.1, 1.1] (zdt1).
+      wheelsim; - for zdt1), one value per objective of the evaluator; null = [0.2, 1000,
+      0.2] (wheelsim) or [1.1, 1.1] (zdt1).
     default: null
   tradeoffs:
     type: object
@@ -344,7 +365,7 @@ properties:
     description: >
       Weights w1, w2, w3 (-) of eq 6.4 for TO-1..3 (Table 6-3), on the objectives
       max lateral deflection, 1/RMS contact area, max torsion, each divided by its largest
-      value over the feasible evaluations.
+      value over the feasible evaluations. Each triple sums to 1.
     default: {}
     properties:
       TO-1:
@@ -365,6 +386,7 @@ properties:
       strain_interval:
         type: number
         exclusiveMinimum: 0
+        maximum: 100
         description: Time between strain frames of the trade-off re-runs (s, compressed time).
         default: 0.005
       frames:
@@ -388,6 +410,7 @@ $defs:
       load:
         type: number
         minimum: 0
+        maximum: 1.0e+6
         description: Vertical hub load W_w (N).
         default: 490.5
       omega:
@@ -400,7 +423,7 @@ $defs:
         type: number
         minimum: -10
         maximum: 10
-        description: Forward hub velocity (m/s).
+        description: Forward hub velocity (m/s); vx and vy not both 0.
         default: 0.0
       vy:
         type: number
@@ -418,7 +441,7 @@ $defs:
         type: number
         minimum: 0
         maximum: 1
-        description: Step height (m); 0 = no step.
+        description: Step height (m); 0 = no step; below the axle (D_w / 2).
         default: 0.0
       obstacle_clearance:
         type: number

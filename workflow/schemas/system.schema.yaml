@@ -95,7 +95,7 @@ properties:
         type: array
         items: {type: number, minimum: 0, maximum: 1}
         minItems: 1
-        description: Share of the traverse on each slope (-), same order as slopes_deg.
+        description: Share of the traverse on each slope (-), same order and length as slopes_deg; with level_fraction and turn_fraction they sum to 1.
         default: [0.15, 0.10, 0.05, 0.01]
       climb_slope_deg: {type: number, minimum: 0, exclusiveMaximum: 90, description: "Steepest slope to climb, printed climb limit (deg).", default: 20.0}
       thrust_coefficient_min: {type: number, minimum: 0, maximum: 2, description: "Tractive effort H/W_w required at the slip s, Table A-1 (-).", default: 0.53}
@@ -122,7 +122,7 @@ properties:
   bounds:
     type: object
     additionalProperties: false
-    description: Design bounds of eqs 4.58 and 4.67 (g_2, g_3), SI units.
+    description: Design bounds of eqs 4.58 and 4.67 (g_2, g_3), SI units; each lower <= upper, the smallest hub below the largest wheel.
     default: {}
     properties:
       D_w: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 10}, minItems: 2, maxItems: 2, description: "Wheel diameter bounds (m).", default: [0.25, 0.6096]}
@@ -134,39 +134,39 @@ properties:
   ride:
     type: object
     additionalProperties: false
-    description: Quarter-car dynamic terrainability, Table A-4.
+    description: Quarter-car dynamic terrainability, Table A-4; each triple has min < max and the nominal inside.
     default: {}
     properties:
       quarter_mass: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4, description: "Quarter vehicle mass m_w (kg).", default: 50.0}
       speed: {type: number, exclusiveMinimum: 0, maximum: 50, description: "Speed v (m/s), 5 km/h.", default: 1.3888889}
       roughness: {type: number, exclusiveMinimum: 0, maximum: 1, description: "Road roughness constant G_0 (m^2/(cycle/m)).", default: 7.0e-5}
-      K_D: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 3, maxItems: 3, description: "Dynamic stiffness nominal, min, max (N/m).", default: [5000.0, 1000.0, 20000.0]}
-      C_D: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 3, maxItems: 3, description: "Dynamic damping nominal, min, max (N s/m).", default: [1000.0, 500.0, 2000.0]}
+      K_D: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}, minItems: 3, maxItems: 3, description: "Dynamic stiffness nominal, min, max (N/m).", default: [5000.0, 1000.0, 20000.0]}
+      C_D: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}, minItems: 3, maxItems: 3, description: "Dynamic damping nominal, min, max (N s/m).", default: [1000.0, 500.0, 2000.0]}
   sweeps:
     type: object
     additionalProperties: false
-    description: Appendix A sweeps; nominal, min, max of Table A-3 (SI units).
+    description: Appendix A sweeps; nominal, min, max of Table A-3 (SI units), min < max and the nominal inside.
     default: {}
     properties:
       points: {type: integer, minimum: 3, maximum: 2001, description: "Samples per swept parameter (-).", default: 41}
       speed: {type: number, exclusiveMinimum: 0, maximum: 50, description: "Forward speed v (m/s), 5 km/h.", default: 1.3888889}
       D_h: {type: number, exclusiveMinimum: 0, maximum: 10, description: "Hub diameter (m).", default: 0.3}
-      D_w: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 3, maxItems: 3, description: "Wheel diameter nominal, min, max (m).", default: [0.7, 0.05, 1.2]}
-      b_w: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 3, maxItems: 3, description: "Wheel width nominal, min, max (m).", default: [0.4, 0.01, 1.0]}
-      K_V: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 3, maxItems: 3, description: "Vertical stiffness nominal, min, max (N/m).", default: [5000.0, 1000.0, 10000.0]}
+      D_w: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 10}, minItems: 3, maxItems: 3, description: "Wheel diameter nominal, min, max (m).", default: [0.7, 0.05, 1.2]}
+      b_w: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 10}, minItems: 3, maxItems: 3, description: "Wheel width nominal, min, max (m).", default: [0.4, 0.01, 1.0]}
+      K_V: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}, minItems: 3, maxItems: 3, description: "Vertical stiffness nominal, min, max (N/m).", default: [5000.0, 1000.0, 10000.0]}
       K_L:
         type: array
-        items: {type: number, exclusiveMinimum: 0}
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
         minItems: 3
         maxItems: 3
         description: >
           Lateral stiffness nominal, min, max (N/m); Table A-3 prints a nominal of 15 kN/m
           outside its own 0.5-5 kN/m range, read as 1.5 kN/m.
         default: [1500.0, 500.0, 5000.0]
-      K_T: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 3, maxItems: 3, description: "Torsional stiffness nominal, min, max (N m/rad).", default: [5000.0, 500.0, 5000.0]}
-      C_r: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3, description: "Rolling resistance coefficient nominal, min, max (-), Tables A-1, A-2.", default: [0.01, 0.01, 0.1]}
-      C_st: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3, description: "Steering resistance coefficient nominal, min, max (-).", default: [0.15, 0.15, 0.35]}
-      C_t: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3, description: "Tractive effort coefficient at 20 % slip nominal, min, max (-), Table A-2.", default: [0.55, 0.25, 0.95]}
+      K_T: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}, minItems: 3, maxItems: 3, description: "Torsional stiffness nominal, min, max (N m/rad).", default: [5000.0, 500.0, 5000.0]}
+      C_r: {type: array, items: {type: number, minimum: 0, maximum: 3}, minItems: 3, maxItems: 3, description: "Rolling resistance coefficient nominal, min, max (-), Tables A-1, A-2.", default: [0.01, 0.01, 0.1]}
+      C_st: {type: array, items: {type: number, minimum: 0, maximum: 3}, minItems: 3, maxItems: 3, description: "Steering resistance coefficient nominal, min, max (-).", default: [0.15, 0.15, 0.35]}
+      C_t: {type: array, items: {type: number, minimum: 0, maximum: 2}, minItems: 3, maxItems: 3, description: "Tractive effort coefficient at 20 % slip nominal, min, max (-), Table A-2.", default: [0.55, 0.25, 0.95]}
   handoff:
     type: object
     additionalProperties: false

@@ -56,38 +56,10 @@ def component_settings(section: dict | None) -> dict:
         Naming the key path, e.g. ``component.mesh.radial: 0 is less than the minimum of 1``.
     """
     try:
-        settings = validate_section(section, "component")
+        # the schema, finite numbers and the relations between keys (lunarwheel.config_relations)
+        return validate_section(section, "component")
     except ConfigError as error:
         raise ComponentConfigError(str(error)) from None
-    geometry = settings["geometry"]
-    if geometry["D_h"] >= geometry["D_w"]:
-        raise ComponentConfigError(
-            f"config key 'component.geometry.D_h': {geometry['D_h']} m must be below D_w = {geometry['D_w']} m"
-        )
-    for name, scenario in settings["scenarios"].items():
-        if scenario["obstacle_height"] > 0.0 and scenario["obstacle_edge_radius"] > scenario["obstacle_height"]:
-            raise ComponentConfigError(
-                f"config key 'component.scenarios.{name}.obstacle_edge_radius': "
-                f"{scenario['obstacle_edge_radius']} m is above obstacle_height = {scenario['obstacle_height']} m"
-            )
-    if settings["mesh"]["radial"] % settings["layers"]:
-        raise ComponentConfigError(
-            f"config key 'component.mesh.radial': {settings['mesh']['radial']} is not a "
-            f"multiple of component.layers = {settings['layers']}"
-        )
-    for name, bounds in settings["design_space"].items():
-        if not bounds[0] < bounds[1]:
-            raise ComponentConfigError(
-                f"config key 'component.design_space.{name}': lower bound {bounds[0]} is "
-                f"not below upper bound {bounds[1]}"
-            )
-    for name in ("TO-1", "TO-2", "TO-3"):
-        total = sum(settings["tradeoffs"][name])
-        if abs(total - 1.0) > 1e-9:
-            raise ComponentConfigError(
-                f"config key 'component.tradeoffs.{name}': weights sum to {total}, not 1 (eq 6.4)"
-            )
-    return settings
 
 
 def n_generations(settings: dict) -> int:

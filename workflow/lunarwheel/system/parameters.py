@@ -33,22 +33,8 @@ def system_section(section=None):
     ValueError
         One line naming the key, e.g. ``config key 'system.rover.mass': -1 is less than ...``.
     """
-    section = validate_section(section, "system")
-    prospecting = section["prospecting"]
-    if len(prospecting["slopes_deg"]) != len(prospecting["slope_fractions"]):
-        raise ValueError(
-            "config key 'system.prospecting.slope_fractions': needs one share per slope in "
-            f"slopes_deg ({len(prospecting['slopes_deg'])}), got {len(prospecting['slope_fractions'])}"
-        )
-    share = prospecting["level_fraction"] + prospecting["turn_fraction"] + sum(prospecting["slope_fractions"])
-    if not np.isclose(share, 1.0, atol=1e-9):
-        raise ValueError(
-            f"config key 'system.prospecting': level, turn and slope shares must sum to 1, got {share:.6g}"
-        )
-    for name, (low, high) in section["bounds"].items():
-        if low > high:
-            raise ValueError(f"config key 'system.bounds.{name}': lower bound {low} above upper {high}")
-    return section
+    # the schema, finite numbers and the relations between keys (lunarwheel.config_relations)
+    return validate_section(section, "system")
 
 
 def model_parameters(section=None):
