@@ -54,6 +54,22 @@ def _load_yaml(path: Path) -> Any:
         return yaml.safe_load(stream)
 
 
+_SCHEMA_CACHE: dict[tuple, Any] = {}
+
+
+def _load_schema(path: Path) -> Any:
+    """A schema file, parsed once per version of the file (read only, never modified).
+
+    Parsing the four stage schemas costs about 0.1 s; the workflow, its CLIs and the
+    config fuzz validate many configs in one process.
+    """
+    stat = path.stat()
+    key = (str(path), stat.st_mtime_ns, stat.st_size)
+    if key not in _SCHEMA_CACHE:
+        _SCHEMA_CACHE[key] = _load_yaml(path)
+    return _SCHEMA_CACHE[key]
+
+
 def _without_dialect(schema: dict) -> dict:
     """The schema less its ``$schema`` key.
 
@@ -68,7 +84,7 @@ def _registry(schema_dir: Path) -> referencing.Registry:
     """All stage schemas, addressable by file name from ``$ref``."""
     resources = []
     for path in sorted(schema_dir.glob("*.schema.yaml")):
-        contents = _without_dialect(_load_yaml(path))
+        contents = _without_dialect(_load_schema(path))
         resource = referencing.jsonschema.DRAFT202012.create_resource(contents)
         resources.append((path.name, resource))
     return referencing.Registry().with_resources(resources)
@@ -177,7 +193,7 @@ def validate_config(config: dict, schema_dir: Path | None = None) -> dict:
         On the first violation, naming the key path (for an unknown key, the key itself).
     """
     schema_dir = Path(schema_dir) if schema_dir is not None else SCHEMA_DIR
-    top = _without_dialect(_load_yaml(schema_dir / TOP_SCHEMA))
+    top = _without_dialect(_load_schema(schema_dir / TOP_SCHEMA))
     validator_class = _with_defaults(jsonschema.Draft202012Validator)
     validator = validator_class(top, registry=_registry(schema_dir))
     _check_finite(config)
@@ -207,7 +223,7 @@ def validate_section(section: dict | None, stage: str, schema_dir: Path | None =
         Naming the key path, e.g. ``config key 'component.mesh.radial': 0 is less than ...``.
     """
     schema_dir = Path(schema_dir) if schema_dir is not None else SCHEMA_DIR
-    schema = _without_dialect(_load_yaml(schema_dir / f"{stage}.schema.yaml"))
+    schema = _without_dialect(_load_schema(schema_dir / f"{stage}.schema.yaml"))
     validator = _with_defaults(jsonschema.Draft202012Validator)(schema)
     section = copy.deepcopy(section) if section else {}
     _check_finite(section, (stage,))

@@ -14,7 +14,8 @@ component
     ``design_space`` bound pair lower < upper; every ``tradeoffs`` weight triple sums to 1
     (eq 6.4); ``algorithm.evaluations >= algorithm.population``; ``hypervolume_reference``
     has one value per objective of the ``evaluator``; per scenario: a non-zero hub
-    velocity (``vx``, ``vy``), ``obstacle_edge_radius <= obstacle_height`` and, with an
+    velocity (``vx``, ``vy``) whose drive (``drive_distance``, ``time_compression``) lasts
+    at most the solver's longest DRIVE_TIME, ``obstacle_edge_radius <= obstacle_height`` and, with an
     explicit geometry, ``obstacle_height`` below the axle (``D_w / 2``); with mass scaling
     (``simulation.dt > 0``): the run of each scenario (``settle_time`` + the compressed
     drive time) within ``simulation.max_steps`` steps of ``dt``, and ``dt`` small enough
@@ -46,6 +47,7 @@ __all__ = [
     "EVALUATOR_OBJECTIVES",
     "SOLVER_MAX_ADDED_MASS",
     "SOLVER_SAFETY",
+    "SOLVER_MAX_TIME",
 ]
 
 #: Objectives of each component evaluator (``objectives`` of lunarwheel.component.evaluators).
@@ -55,6 +57,8 @@ EVALUATOR_OBJECTIVES = {"wheelsim": 3, "zdt1": 2}
 #: fraction of the stable step taken.
 SOLVER_MAX_ADDED_MASS = 100.0
 SOLVER_SAFETY = 0.9
+#: The longest DRIVE_TIME (and RAMP) of a deck the solver reads (s, *CONTROL and *HUB).
+SOLVER_MAX_TIME = 1.0e6
 
 
 def drive_time(scenario: dict, simulation: dict) -> float:
@@ -166,6 +170,17 @@ def component_violations(section: dict) -> list[tuple[str, str]]:
         key = f"scenarios.{name}"
         if scenario["vx"] == 0.0 and scenario["vy"] == 0.0:
             found.append((f"{key}.vx", f"the drive needs a hub velocity: component.{key}.vx and .vy are both 0"))
+            continue
+        drive = drive_time(scenario, simulation)
+        if drive > SOLVER_MAX_TIME:
+            found.append(
+                (
+                    f"{key}.vx",
+                    f"the drive of component.{key}.drive_distance at this hub speed (vx, vy) and "
+                    f"component.simulation.time_compression takes {drive:.3g} s > {SOLVER_MAX_TIME:g} s, "
+                    "the longest DRIVE_TIME the solver reads",
+                )
+            )
             continue
         height = scenario["obstacle_height"]
         if height > 0.0 and scenario["obstacle_edge_radius"] > height:
