@@ -80,13 +80,15 @@ def hub_ring_added_mass_ratio(settings: dict) -> float:
     The solver scales every element whose step is below the target; an element with a
     node on the hub cannot be scaled selectively (solver/DECK.md), so the innermost ring of
     elements gains ``m_e (lambda_e / lambda_T - 1)``, with ``lambda_T = (2 SAFETY / dt)^2``.
-    The element's largest eigenvalue ``lambda_e`` of ``M^-1 K`` is at least the Rayleigh
-    quotient of a uniform stretch across its smallest size ``h`` (lumped mass, exact for a
-    linear field): ``4 C_ii / (rho h^2) >= 4 E / (rho h^2)``. The bound takes the softest
-    modulus (the lower modulus bound), the densest material (upper rho_rel bound) and the
-    largest element sizes of the ring, halves the eigenvalue for the solver's power
-    iteration, and counts the tread band's mass at the lightest core. Returns 0 without
-    mass scaling.
+    The element's largest eigenvalue ``lambda_e`` of ``M^-1 K`` (which the solver's power
+    iteration converges to) is at least the Rayleigh quotient of a uniform stretch along
+    one of its axes, of size ``h`` there (lumped masses ``m_e / 8`` at ``+-h/2``; the
+    trilinear brick holds a linear field exactly): ``4 C_ii / (rho h^2) >= 4 E / (rho h^2)``.
+    The bound takes the softest modulus (the lower modulus bound), the densest material
+    (upper rho_rel bound), the ring's sizes at their largest (radial, the outer chord,
+    axial) and counts the tread band's mass at the lightest core. Every other element
+    the solver scales conventionally (the tread's contact rows) only adds to the true
+    figure. Returns 0 without mass scaling.
     """
     simulation, geometry, mesh = settings["simulation"], settings["geometry"], settings["mesh"]
     if simulation["dt"] <= 0.0:
@@ -97,7 +99,7 @@ def hub_ring_added_mass_ratio(settings: dict) -> float:
     space = settings["design_space"]
     rho_high = space["rho_rel"][1] * settings["base_density"]
     rho_low = space["rho_rel"][0] * settings["base_density"]
-    eigenvalue = 0.5 * 4.0 * space["modulus"][0] / (rho_high * size**2)
+    eigenvalue = 4.0 * space["modulus"][0] / (rho_high * size**2)
     allowed = (2.0 * SOLVER_SAFETY / simulation["dt"]) ** 2
     ring_share = ((r_hub + ring) ** 2 - r_hub**2) / (r_out**2 - r_hub**2)
     band = settings["tread_band"]
