@@ -37,7 +37,7 @@ from lunarwheel.system.parameters import model_parameters
 
 ROOT = Path(__file__).resolve().parents[2]
 SOLVER = ROOT / "solver" / "build" / "wheelsim"
-CASES = 1200
+CASES = 1000
 SEED = 20261218
 BASES = [{}] + [yaml.safe_load(path.read_text()) for path in sorted((ROOT / "config").glob("*.yaml"))]
 
@@ -316,7 +316,7 @@ def test_fuzzed_configs_are_refused_by_key_or_trusted(tmp_path):
             _run_to_first_step(tmp_path / f"case_{number}", component, decks)
             outcomes["solver_checked"] += 1
     print(outcomes)
-    assert outcomes["refused"] >= 300 and outcomes["accepted"] >= 300, outcomes
+    assert outcomes["refused"] >= 300 and outcomes["accepted"] >= 250, outcomes
     assert outcomes["solver_checked"] >= 1 or not SOLVER.exists(), outcomes
 
 

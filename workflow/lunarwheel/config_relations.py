@@ -57,6 +57,8 @@ EVALUATOR_OBJECTIVES = {"wheelsim": 3, "zdt1": 2}
 #: fraction of the stable step taken.
 SOLVER_MAX_ADDED_MASS = 100.0
 SOLVER_SAFETY = 0.9
+#: How far the prospecting shares may miss 1 (-): shares written to five decimals pass.
+SHARE_TOLERANCE = 1.0e-5
 #: The longest DRIVE_TIME (and RAMP) of a deck the solver reads (s, *CONTROL and *HUB).
 SOLVER_MAX_TIME = 1.0e6
 
@@ -237,7 +239,7 @@ def system_violations(section: dict) -> list[tuple[str, str]]:
             )
         )
     share = prospecting["level_fraction"] + prospecting["turn_fraction"] + sum(shares)
-    if abs(share - 1.0) > 1e-9:
+    if abs(share - 1.0) > SHARE_TOLERANCE:
         found.append(
             (
                 "prospecting",
