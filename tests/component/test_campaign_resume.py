@@ -19,6 +19,7 @@ import pytest
 from campaign_helpers import archive_target, comparable, environment, make_workflow, snakemake_command, zdt1_config
 
 from lunarwheel.component.local import run_campaign_local
+from lunarwheel.component.progress import MEASURED_COLUMNS
 
 
 def _session_pids(sid: int) -> list[int]:
@@ -103,5 +104,7 @@ def test_killed_campaign_resumes_exactly(tmp_path):
     assert list(progress["generation"]) == [0, 1, 2]
     reference_progress = pd.read_csv(reference / "progress.csv")
     pd.testing.assert_frame_equal(
-        progress.drop(columns="eta_s"), reference_progress.drop(columns="eta_s"), check_exact=True
+        progress.drop(columns=list(MEASURED_COLUMNS)),
+        reference_progress.drop(columns=list(MEASURED_COLUMNS)),
+        check_exact=True,
     )

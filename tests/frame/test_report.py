@@ -1,43 +1,30 @@
-"""The campaign report is built from the results folder alone and embeds what it finds."""
+"""The report command: one-line errors on bad input, and a truthful page for a campaign
+whose stages have not run yet (each section says "not run", none is an empty heading).
+The report of a real campaign is tested in tests/report/."""
 
-import base64
+import re
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-import pandas as pd
-
-from lunarwheel.report import build_report, main
+from lunarwheel.cli import main as lunarwheel
+from lunarwheel.report import build_report
+from lunarwheel.report.sections import SECTIONS
 
 
-def _fake_campaign(root):
-    system = root / "system"
-    (system / "figures").mkdir(parents=True)
-    pd.DataFrame({"objective": ["f1", "f2"], "K_V": [4930.0, 12345.678]}).to_parquet(system / "optima.parquet")
-    (system / "targets.json").write_text('{"D_w": 0.61}')
-    figure, axes = plt.subplots()
-    axes.plot([0, 1], [0, 1])
-    figure.savefig(system / "figures" / "fig_4_5.png")
-    plt.close(figure)
-    return root
+def test_report_of_a_campaign_that_has_not_run_says_so_in_every_section(tmp_path):
+    page = build_report(tmp_path / "fresh")
+    sections = re.findall(r'<section id="([a-z]+)"><h2>[^<]+</h2>\n(.*?)\n</section>', page, re.S)
+    assert len(sections) == len(SECTIONS)
+    for anchor, body in sections:
+        assert body.strip(), f"section {anchor} is an empty heading"
+        assert "not run" in body, anchor
+    assert page.count("<li><a href=") == len(SECTIONS)  # the table of contents
 
 
-def test_report_embeds_tables_figures_and_marks_missing_stages(tmp_path):
-    campaign = _fake_campaign(tmp_path / "demo")
-    page = build_report(campaign)
-    assert "f2" in page and "1.235e+04" in page  # the table, 4 significant digits
-    png = (campaign / "system" / "figures" / "fig_4_5.png").read_bytes()
-    assert base64.b64encode(png).decode() in page  # the figure, embedded
-    assert '"D_w": 0.61' in page
-    assert page.count("stage not run") == 3  # component, cells, verify
-
-
-def test_report_cli_writes_atomically_and_refuses_a_missing_folder(tmp_path, capsys):
-    campaign = _fake_campaign(tmp_path / "demo")
-    out = tmp_path / "report.html"
-    assert main([str(campaign), str(out)]) == 0
-    assert out.read_text().startswith("<!DOCTYPE html>")
-    assert not (tmp_path / "report.html.tmp").exists()
-    assert main([str(tmp_path / "nowhere"), str(out)]) == 2
-    assert "no such campaign folder" in capsys.readouterr().err
+def test_report_cli_writes_the_page_and_refuses_a_missing_folder(tmp_path, capsys):
+    campaign = tmp_path / "demo"
+    campaign.mkdir()
+    assert lunarwheel(["report", str(campaign)]) == 0
+    assert (campaign / "report.html").read_text().startswith("<!DOCTYPE html>")
+    assert not [p for p in campaign.iterdir() if p.name != "report.html"]  # no temporary left behind
+    assert lunarwheel(["report", str(tmp_path / "nowhere")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"lunarwheel report: {tmp_path / 'nowhere'}: no such campaign folder"]

@@ -17,7 +17,11 @@ STAGES = {
     "system": ("lunarwheel.system.cli", "system level: closed-form models, optima, fronts, sweeps (thesis ch. 4)"),
     "component": ("lunarwheel.component.cli", "component level: the NSGA-II campaign on wheelsim (thesis 6.1)"),
     "cells": ("lunarwheel.cells.cli", "cell optimisation: unit cells for the trade-off materials (thesis 6.2)"),
-    "report": ("lunarwheel.report", "the campaign report: one self-contained HTML page"),
+    "evaluate": (
+        "lunarwheel.wheel_evaluation",
+        "one wheel (geometry, material, optional cell) through the campaign's decks and solver",
+    ),
+    "report": ("lunarwheel.report.cli", "the campaign report: one self-contained HTML page"),
 }
 
 

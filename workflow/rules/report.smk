@@ -1,20 +1,80 @@
-# Report: one self-contained HTML page per campaign, built from the stages' outputs named
-# here. The figures each stage marks with report(...) also feed `snakemake --report`.
+# Report: the thesis comparison, the provenance record and one self-contained HTML page per
+# campaign, built from the results folder alone (`lunarwheel report results/<campaign>`
+# rebuilds it). The figures each stage marks with report(...) also feed `snakemake --report`.
+
+import json
+
+# The full resolved config (schema defaults filled by common.smk), recorded with the results.
+REPORT_CONFIG = json.dumps(config, sort_keys=True)
+
+
+def report_stage_outputs(config):
+    """Every stage's deliverables: the page and the provenance record come after them.
+    The verification stage's outputs are included when the workflow has that stage."""
+    verify = globals().get("verify_final_outputs")
+    return [
+        *system_final_outputs(config),
+        *component_final_outputs(config),
+        *cells_final_outputs(config),
+        *(verify(config) if verify else []),
+    ]
+
+
+def report_comparison_inputs(wildcards):
+    """The system optima, and the trade-offs for Table 6-4 (homogeneous wheels on the solver)."""
+    inputs = {"optima": f"results/{wildcards.campaign}/system/optima.parquet"}
+    if COMPONENT_EVALUATOR.uses_solver and COMPONENT["layers"] == 1:
+        inputs["tradeoffs"] = f"results/{wildcards.campaign}/component/tradeoffs.parquet"
+    return inputs
+
+
+def report_tradeoffs_option(wildcards, input):
+    """tradeoffs.parquet of the comparison ('' when Table 6-4 does not apply)."""
+    return input.tradeoffs if "tradeoffs" in input.keys() else ""
+
+
+rule compare_thesis:
+    input:
+        unpack(report_comparison_inputs),
+    output:
+        comparison="results/{campaign}/thesis_comparison.parquet",
+    log:
+        "results/{campaign}/logs/compare_thesis/compare.log",
+    params:
+        settings=SYSTEM_SETTINGS,
+        tradeoffs=report_tradeoffs_option,
+    shell:
+        "lunarwheel report compare --settings {params.settings:q} --optima {input.optima} "
+        "--tradeoffs={params.tradeoffs:q} --output {output.comparison} > {log} 2>&1"
+
+
+rule write_provenance:
+    input:
+        comparison="results/{campaign}/thesis_comparison.parquet",
+        stage_outputs=report_stage_outputs(config),
+    output:
+        provenance="results/{campaign}/provenance.json",
+    log:
+        "results/{campaign}/logs/write_provenance/provenance.log",
+    params:
+        campaign_dir=campaign_dir,
+        config=REPORT_CONFIG,
+        solver=COMPONENT_SOLVER,
+    shell:
+        "lunarwheel report provenance {params.campaign_dir} --config {params.config:q} "
+        "--solver={params.solver:q} --output {output.provenance} > {log} 2>&1"
 
 
 rule write_report:
     input:
-        settings="results/{campaign}/component/campaign.json",
-        stage_outputs=[
-            *system_final_outputs(config),
-            *component_final_outputs(config),
-            *cells_final_outputs(config),
-        ],
+        provenance="results/{campaign}/provenance.json",
+        comparison="results/{campaign}/thesis_comparison.parquet",
+        stage_outputs=report_stage_outputs(config),
     output:
-        "results/{campaign}/report.html",
+        page="results/{campaign}/report.html",
     log:
         "results/{campaign}/logs/write_report/report.log",
     params:
         campaign_dir=campaign_dir,
     shell:
-        "lunarwheel report {params.campaign_dir} {output} --files {input} > {log} 2>&1"
+        "lunarwheel report {params.campaign_dir} {output.page} > {log} 2>&1"

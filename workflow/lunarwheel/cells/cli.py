@@ -17,8 +17,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from lunarwheel.cells.campaign import cell_size_max, load_targets, run_cells, write_parquet
+from lunarwheel.cells.campaign import cell_size_max, load_targets, run_cells
 from lunarwheel.cells.plots import plot_cell_errors
+from lunarwheel.columns import write_table
 from lunarwheel.config import ConfigError, load_config, validate_section
 
 __all__ = ["main", "optimise_cells", "plot_cells", "run_logged"]
@@ -51,7 +52,7 @@ def optimise_cells(cells_config, output, tradeoffs=None, system_targets=None, ro
     _check_strain_histories(cells_config, targets, strains, root)
     L_max = cell_size_max(cells_config, system_targets)
     table = run_cells(cells_config, targets, L_max, root=root, jobs=jobs)
-    write_parquet(table, output)
+    write_table(output, table, "cells/cells")
     return table
 
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..atomic_io import write_parquet_atomic
+from ..columns import write_table
 from .seal import generation_dir, verified_generations
 from .settings import fingerprint, n_generations
 
@@ -63,6 +63,6 @@ def write_archive(generations_dir, settings: dict, archive_path, pareto_path) ->
     """Write ``archive.parquet`` and ``pareto.parquet``; return their row counts."""
     archive = build_archive(generations_dir, settings)
     pareto = pareto_set(archive)
-    write_parquet_atomic(archive_path, archive)
-    write_parquet_atomic(pareto_path, pareto)
+    write_table(archive_path, archive, "component/archive")
+    write_table(pareto_path, pareto, "component/pareto")
     return len(archive), len(pareto)

@@ -95,12 +95,12 @@ def _evaluate(args):
 def _collect(args):
     import pandas as pd
 
-    from ..atomic_io import write_parquet_atomic
+    from ..columns import write_table
     from .objectives import generation_objectives, read_records
 
     records = [r for r in read_records(args.records) if r["status"] != "absent"]
     frame = generation_objectives(_settings_of(args), pd.read_parquet(args.population), records)
-    write_parquet_atomic(args.output, frame)
+    write_table(args.output, frame, "component/objectives")
     counts = frame["status"].value_counts().to_dict()
     print(f"objectives: {len(frame)} designs, " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
 
@@ -143,11 +143,11 @@ def _archive(args):
 def _select(args):
     import pandas as pd
 
-    from ..atomic_io import write_parquet_atomic
+    from ..columns import write_table
     from .tradeoffs import select_tradeoffs
 
     selected = select_tradeoffs(pd.read_parquet(args.archive), _settings_of(args))
-    write_parquet_atomic(args.output, selected)
+    write_table(args.output, selected, "component/selected")
     print(selected[["tradeoff", "design_id", "score"]].to_string(index=False))
 
 
@@ -175,12 +175,12 @@ def _rerun(args):
 def _tradeoffs(args):
     import pandas as pd
 
-    from ..atomic_io import write_parquet_atomic
+    from ..columns import write_table
     from .objectives import read_records
     from .tradeoffs import tradeoff_table
 
     table = tradeoff_table(pd.read_parquet(args.selected), read_records(args.records), _settings_of(args))
-    write_parquet_atomic(args.output, table)
+    write_table(args.output, table, "component/tradeoffs")
     print(table.to_string(index=False))
 
 

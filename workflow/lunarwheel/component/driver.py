@@ -34,7 +34,8 @@ from pymoo.operators.mutation.pm import PM
 from pymoo.operators.sampling.rnd import FloatRandomSampling
 from pymoo.problems.static import StaticProblem
 
-from ..atomic_io import write_parquet_atomic, write_pickle_atomic
+from ..atomic_io import write_pickle_atomic
+from ..columns import write_table
 from .design_space import design_hash, variable_names
 from .evaluators import evaluator_for
 from .progress import front_hypervolume, progress_line, progress_row
@@ -181,7 +182,7 @@ def ask_step(settings: dict, generation: int, previous_algorithm, population_pat
         raise ValueError(f"generation {generation} needs the previous generation's algorithm.pkl")
     frame, asked = ask_population(settings, generation, previous_algorithm)
     write_pickle_atomic(asked_path, asked)
-    write_parquet_atomic(population_path, frame)
+    write_table(population_path, frame, "component/population")
     return frame
 
 
@@ -211,6 +212,6 @@ def tell_step(
         front_hypervolume(algorithm, settings),
         time.time() - asked["asked_at"],
     )
-    print(progress_line(progress_row(state, settings), names), file=sys.stderr)
+    print(progress_line(progress_row(state, settings, objectives_path), names), file=sys.stderr)
     write_seal(state_path, state)
     return state

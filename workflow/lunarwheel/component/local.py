@@ -14,7 +14,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from ..atomic_io import write_json_atomic, write_parquet_atomic
+from ..atomic_io import write_json_atomic
+from ..columns import write_table
 from .archive import write_archive
 from .cache import EvaluationCache
 from .driver import ask_step, tell_step
@@ -72,7 +73,9 @@ def run_campaign_local(
                 if record["status"] != "absent":
                     records.append(record)
         population = pd.read_parquet(gdir / "population.parquet")
-        write_parquet_atomic(gdir / "objectives.parquet", generation_objectives(settings, population, records))
+        write_table(
+            gdir / "objectives.parquet", generation_objectives(settings, population, records), "component/objectives"
+        )
         tell_step(
             settings,
             generation,

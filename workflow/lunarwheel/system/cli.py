@@ -26,7 +26,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from ..atomic_io import write_json_atomic, write_parquet_atomic
+from ..atomic_io import write_json_atomic
+from ..columns import write_table
 from . import handoff, optimise, parametric, plots
 from .parameters import model_parameters
 from .problems import make_problem
@@ -51,7 +52,7 @@ def run_optimise(params, out_dir, log=print, optima_path=None, targets_path=None
     """
     start = time.perf_counter()
     optima = optimise.solve_all(params, _readings(params), params["budget"])
-    write_parquet_atomic(optima_path or Path(out_dir) / "optima.parquet", optima)
+    write_table(optima_path or Path(out_dir) / "optima.parquet", optima, "system/optima")
     write_json_atomic(targets_path or Path(out_dir) / "targets.json", handoff.targets(optima, params))
     log(f"optimise: {len(optima)} optima in {time.perf_counter() - start:.1f} s")
     return optima
@@ -80,14 +81,14 @@ def run_fronts(params, out_dir, log=print, optima_path=None, fronts_path=None):
         log(f"fronts: {mission}: {len(frame)} non-dominated designs")
         frames.append(frame)
     fronts = pd.concat(frames, ignore_index=True)
-    write_parquet_atomic(fronts_path or Path(out_dir) / "fronts.parquet", fronts)
+    write_table(fronts_path or Path(out_dir) / "fronts.parquet", fronts, "system/fronts")
     return fronts
 
 
 def run_sweep(params, out_dir, log=print, sweeps_path=None):
     """Appendix A sweeps; write sweeps.parquet."""
     sweeps = parametric.all_sweeps(params)
-    write_parquet_atomic(sweeps_path or Path(out_dir) / "sweeps.parquet", sweeps)
+    write_table(sweeps_path or Path(out_dir) / "sweeps.parquet", sweeps, "system/sweeps")
     log(f"sweep: {len(sweeps)} rows")
     return sweeps
 

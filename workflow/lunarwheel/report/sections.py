@@ -1,0 +1,576 @@
+"""The sections of the report, in the order an engineer reads them: the answer first, then
+each stage, the thesis beside the project, and where it all came from.
+
+Each function takes the :class:`~lunarwheel.report.campaign.Campaign` and returns a
+:class:`Section` (its anchor, title and HTML body). A stage that has not run says so in one
+sentence: no section is an empty heading.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+import math
+from dataclasses import dataclass
+from datetime import UTC, datetime
+
+import pandas as pd
+
+from .figures import embedded_figure, pareto_3d
+from .recommend import TARGET_OF_OBJECTIVE, recommend
+from .tables import Column, format_value, html_table, key_value_table
+
+__all__ = ["Section", "SECTIONS", "build_sections"]
+
+DEG = 180.0 / math.pi
+
+
+@dataclass
+class Section:
+    anchor: str
+    title: str
+    body: str
+
+
+def _p(text: str, cls: str = "") -> str:
+    return f"<p{f' class={chr(34)}{cls}{chr(34)}' if cls else ''}>{html.escape(text)}</p>"
+
+
+def _not_run(what: str, produced_by: str) -> str:
+    return (
+        f'<p class="notrun">not run: {html.escape(what)} ({html.escape(produced_by)} is not in the results folder)</p>'
+    )
+
+
+# Material columns of the homogeneous wheel, as an engineer reads them.
+MATERIAL_COLUMNS = [
+    Column("rho_rel", "rho_rel", "%", 100.0),
+    *(Column(name) for name in ("E_xx", "E_yy", "E_zz", "G_xy", "G_yz", "G_zx")),
+    *(Column(name) for name in ("nu_xy", "nu_yz", "nu_zx")),
+]
+WHEEL_OBJECTIVES = [
+    Column("max_lateral_deflection", "max lateral deflection", "mm", 1e3),
+    Column("rms_contact_area", "RMS contact area", "m^2"),
+    Column("inverse_rms_contact_area", "1/RMS contact area", "1/m^2"),
+    Column("max_torsional_deflection", "max torsional deflection", "deg", DEG),
+]
+CELL_COLUMNS = [
+    Column("tradeoff", "trade-off"),
+    Column("cell"),
+    Column("material"),
+    Column("model"),
+    Column("t_cell", "t", "mm", 1e3),
+    Column("L_cell", "L", "mm", 1e3),
+    Column("H_cell", "H", "mm", 1e3),
+    Column("theta_cell", "theta", "deg", DEG),
+    Column("rho_rel", "rho_rel", "%", 100.0),
+    Column("e_s"),
+    Column("mean_abs_error", "mean |error|", "%", 100.0),
+    Column("yield_utilisation", "yield utilisation"),
+    Column("buckling_utilisation", "buckling utilisation"),
+    Column("feasible"),
+    Column("critical_strut", "critical strut"),
+]
+
+
+# --- the answer ---------------------------------------------------------------------------
+
+
+def section_answer(campaign) -> Section:
+    rec = recommend(campaign.targets, campaign.tradeoffs, campaign.cells)
+    parts = []
+    t = campaign.targets
+    if t is None:
+        parts.append(_not_run("wheel size and stiffness", "system/targets.json"))
+    else:
+        parts.append(
+            key_value_table(
+                [
+                    ("wheel diameter D_w", format_value(t["D_w"]), "m"),
+                    ("wheel width b_w", format_value(t["b_w"]), "m"),
+                    ("hub diameter D_h", format_value(t["D_h"]), "m"),
+                    ("vertical stiffness K_V", format_value(t["K_V"], 1e-3), "kN/m"),
+                    ("lateral stiffness K_L", format_value(t["K_L"], 1e-3), "kN/m"),
+                    ("torsional stiffness K_T", format_value(t["K_T"]), "N m/rad"),
+                    ("wheel load W_w", format_value(t["W_w"]), "N"),
+                    ("system optimum", f"{t['objective']} ({t['reading']} reading)", ""),
+                ]
+            )
+        )
+        parts.append(_p(f"Why {t['objective']}: {t['objective_reason']}.", "note"))
+    parts.append(f'<p class="choice"><b>Trade-off chosen:</b> {html.escape(rec.why)}.</p>')
+    if rec.cell is not None:
+        cell = rec.cell
+        parts.append(
+            key_value_table(
+                [
+                    ("trade-off", str(cell["tradeoff"]), ""),
+                    ("cell", f"{cell['cell']} ({cell['model']})", ""),
+                    ("base material", str(cell["material"]), ""),
+                    ("strut thickness t", format_value(cell.get("t_cell"), 1e3), "mm"),
+                    ("cell size L", format_value(cell.get("L_cell"), 1e3), "mm"),
+                    ("relative density", format_value(cell["rho_rel"], 100.0), "%"),
+                    ("mean |property error|", format_value(cell["mean_abs_error"], 100.0), "%"),
+                    ("yield utilisation (margin)", _margin(cell["yield_utilisation"]), ""),
+                    ("buckling utilisation (margin)", _margin(cell["buckling_utilisation"]), ""),
+                    ("critical strut", str(cell.get("critical_strut")), ""),
+                    ("feasible (no strut yields or buckles)", format_value(bool(cell["feasible"])), ""),
+                ]
+            )
+        )
+    if rec.design is not None and t is not None and "max_lateral_deflection" in rec.design.index:
+        rows = []
+        for name, (key, label, unit, factor) in TARGET_OF_OBJECTIVE.items():
+            value, target = float(rec.design[name]), float(t["y_targets"][key])
+            rows.append(
+                {
+                    "objective": label,
+                    "unit": unit,
+                    "wheel": value * factor,
+                    "system target": target * factor,
+                    "wheel / target": value / target if target else math.nan,
+                }
+            )
+        frame = pd.DataFrame(rows)
+        parts.append(
+            "<h3>Its objectives against the system level's targets (targets.json)</h3>"
+            + html_table(frame, ["objective", "unit", "wheel", "system target", "wheel / target"])
+        )
+        parts.append(
+            _p(
+                "The system targets q_1..q_3 are what the chosen system optimum's stiffnesses imply at the FE "
+                "scenarios' wheel load (eqs 6.6-6.8); the wheel's values are its component-level objectives on "
+                "rigid ground (thesis section 6.3.2: rigid ground does not link the two levels exactly).",
+                "note",
+            )
+        )
+    elif rec.design is not None:
+        parts.append(_p("The campaign's evaluator gives no wheel objectives to set against the targets.", "note"))
+    return Section("answer", "The recommended wheel", "\n".join(parts))
+
+
+def _margin(utilisation) -> str:
+    if utilisation is None or (isinstance(utilisation, float) and math.isnan(utilisation)):
+        return "–"
+    return f"{format_value(utilisation)} ({format_value(100.0 * (1.0 - float(utilisation)))} %)"
+
+
+# --- system level -------------------------------------------------------------------------
+
+_OPTIMA_COLUMNS = [
+    Column("objective"),
+    Column("mission"),
+    Column("D_w"),
+    Column("b_w"),
+    Column("K_V"),
+    Column("K_L"),
+    Column("K_T"),
+    Column("P_total"),
+    Column("E_total"),
+    Column("L_total", "L_total", "km", 1e-3),
+    Column("t_total", "t_total", "days", 1 / 86400.0),
+    Column("sinkage", "sinkage", "mm", 1e3),
+    Column("contact_area"),
+]
+
+
+def section_system(campaign) -> Section:
+    if campaign.optima is None:
+        return Section("system", "System level", _not_run("system optimisation", "system/optima.parquet"))
+    reading = campaign.targets["reading"] if campaign.targets else "reconstructed"
+    optima = campaign.optima
+    used = optima[optima["reading"] == reading]
+    parts = [
+        _p(
+            f"The 14 single-objective optima (thesis Tables 4-7 and 4-8) in the {reading} reading, the reading the "
+            f"hand-off uses (system.reading). Each row is the wheel that minimises one objective."
+        ),
+        html_table(used, _OPTIMA_COLUMNS, "system/optima", shown=14),
+    ]
+    for other in sorted(set(optima["reading"]) - {reading}):
+        rows = optima[optima["reading"] == other]
+        parts.append(
+            f"<details><summary>The same optima in the {html.escape(other)} reading (not the answer: "
+            f"kept to show what the equations as printed give)</summary>"
+            + html_table(rows, _OPTIMA_COLUMNS, "system/optima", shown=14)
+            + "</details>"
+        )
+    if campaign.fronts is not None:
+        fronts = campaign.fronts
+        counts = fronts.groupby("mission").size().to_dict()
+        parts.append(
+            _p(
+                "NSGA-II fronts of all the objectives of each mission: "
+                + ", ".join(f"{mission} {n} non-dominated wheels" for mission, n in sorted(counts.items()))
+                + "."
+            )
+        )
+        shown = [Column("mission"), *(Column(c) for c in ("D_w", "b_w", "K_V", "K_L", "K_T"))]
+        parts.append(
+            "<details><summary>Front designs</summary>" + html_table(fronts, shown, "system/fronts", 0) + "</details>"
+        )
+    for name in ("fig_4_5_prospecting_optima.png", "fig_4_6_berm_optima.png"):
+        path = campaign.figure("system", name)
+        if path is not None:
+            parts.append(embedded_figure(path))
+    return Section("system", "System level (thesis chapter 4)", "\n".join(parts))
+
+
+_PARAMETER_UNITS = {"D_w": "m", "b_w": "m", "K_V": "N/m", "K_L": "N/m", "K_T": "N m/rad", "C_D": "N s/m", "K_D": "N/m"}
+
+
+def section_sweeps(campaign) -> Section:
+    if campaign.sweeps is None:
+        return Section("sweeps", "Parametric sweeps", _not_run("Appendix A sweeps", "system/sweeps.parquet"))
+    sweeps = campaign.sweeps
+    summary = (
+        sweeps.groupby(["study", "parameter"], sort=False)
+        .agg(points=("x", "nunique"), low=("x", "min"), high=("x", "max"), metrics=("metric", "nunique"))
+        .reset_index()
+    )
+    summary["unit"] = [_PARAMETER_UNITS.get(p, "-") for p in summary["parameter"]]
+    parts = [
+        _p("Each swept parameter, its range and the number of metrics computed along it (thesis Appendix A)."),
+        html_table(
+            summary, ["study", "parameter", "unit", "low", "high", "points", "metrics"], caption="sweeps.parquet"
+        ),
+    ]
+    figures = [p for p in campaign.stage_figures("system") if p.name.startswith("fig_A")]
+    parts.extend(embedded_figure(p) for p in figures)
+    return Section("sweeps", "Parametric sweeps (thesis Appendix A)", "\n".join(parts))
+
+
+# --- component level ----------------------------------------------------------------------
+
+
+def _objective_axes(settings):
+    from ..component.evaluators import evaluator_for
+
+    return evaluator_for(settings).front_labels
+
+
+def section_component(campaign) -> Section:
+    if campaign.archive is None:
+        return Section("component", "Component level", _not_run("component campaign", "component/archive.parquet"))
+    archive, pareto, settings = campaign.archive, campaign.pareto, campaign.settings
+    status = archive["status"].value_counts().to_dict()
+    parts = [
+        _p(
+            f"{len(archive)} designs evaluated with the {settings['evaluator']} evaluator "
+            f"({', '.join(f'{n} {s}' for s, n in sorted(status.items()))}); "
+            f"{0 if pareto is None else len(pareto)} are on the Pareto front."
+        )
+    ]
+    if campaign.mesh:
+        mesh = campaign.mesh
+        parts.append(
+            _p(
+                f"Mesh: {mesh.get('n_nodes')} nodes, {mesh.get('n_hexahedra')} hexahedra, "
+                f"{mesh.get('n_shells')} shells (component/mesh/mesh.json).",
+                "note",
+            )
+        )
+    labels = _objective_axes(settings)
+    f_columns = sorted(c for c in archive.columns if c.startswith("F_"))
+    if len(f_columns) == 3 and pareto is not None:
+        parts.append(_front_3d(archive, pareto, campaign.tradeoffs, labels))
+    for name in ("objective_planes.png", "hypervolume.png"):
+        path = campaign.figure("component", name)
+        if path is not None:
+            parts.append(embedded_figure(path))
+    if pareto is not None and len(pareto):
+        shown = [
+            Column("evaluation"),
+            Column("generation"),
+            *MATERIAL_COLUMNS,
+            *WHEEL_OBJECTIVES,
+            Column("f1"),
+            Column("f2"),
+        ]
+        parts.append("<h3>Pareto front</h3>" + html_table(pareto, shown, "component/pareto", shown=10))
+    return Section("component", "Component level (thesis section 6.1)", "\n".join(parts))
+
+
+def _front_3d(archive, pareto, tradeoffs, labels) -> str:
+    ok = archive[archive["status"] == "ok"].drop_duplicates("design_id")
+    on_front = set(pareto["design_id"])
+    chosen = {}
+    if tradeoffs is not None:
+        for _, row in tradeoffs.iterrows():
+            chosen.setdefault(row["design_id"], []).append(row["tradeoff"])
+    f_columns = ["F_0", "F_1", "F_2"]
+    points = []
+    for _, row in ok.iterrows():
+        values = [float(row[c]) for c in f_columns]
+        kind = "tradeoff" if row["design_id"] in chosen else ("pareto" if row["design_id"] in on_front else "archive")
+        name = f"{'/'.join(chosen[row['design_id']])} " if row["design_id"] in chosen else ""
+        label = f"{name}evaluation {int(row['evaluation'])}: " + ", ".join(
+            f"{labels[c][0]} {format_value(v)} {labels[c][1]}" for c, v in zip(f_columns, values)
+        )
+        points.append((values, kind, label))
+    axes = [f"{labels[c][0]} ({labels[c][1]})" for c in f_columns]
+    return (
+        "<h3>Pareto front in 3-D</h3>"
+        + pareto_3d(points, axes)
+        + _p(
+            "grey: feasible designs; blue: Pareto front; red: trade-offs. Axes scaled to the range of each objective.",
+            "note",
+        )
+    )
+
+
+def section_progress(campaign) -> Section:
+    if campaign.progress is None:
+        return Section("progress", "Campaign progress", _not_run("progress per generation", "component/progress.csv"))
+    progress = campaign.progress.copy()
+    columns = [
+        Column("generation", "generation", "-"),
+        Column("evaluations_done", "evaluations done", "-"),
+        Column("evaluations_total", "of", "-"),
+        Column("evaluations_failed", "failed", "-"),
+        Column("evaluations_infeasible", "infeasible", "-"),
+        Column("runs", "solver runs", "-"),
+        Column("runs_cached", "cached runs", "-"),
+        Column("hypervolume", "hypervolume", "objective units"),
+        Column("seconds_per_evaluation", "time per evaluation", "s"),
+        Column("eta_s", "expected time left", "min", 1 / 60.0),
+    ]
+    note = _p(
+        "One row per generation (component/progress.csv); the same line is printed in each generation's tell log. "
+        "The time per evaluation is the generation's wall time (ask to tell) over its designs, all cores together; "
+        "the time left assumes the campaign's mean generation time and the budget of the config that ran it.",
+        "note",
+    )
+    return Section("progress", "Campaign progress", html_table(progress, columns, shown=12) + note)
+
+
+def section_tradeoffs(campaign) -> Section:
+    if campaign.tradeoffs is None:
+        return Section("tradeoffs", "Trade-off designs", _not_run("trade-off selection", "component/tradeoffs.parquet"))
+    tradeoffs = campaign.tradeoffs
+    columns = [Column("tradeoff", "trade-off"), Column("score", "eq 6.4 score"), *MATERIAL_COLUMNS, *WHEEL_OBJECTIVES]
+    columns += [Column("f1"), Column("f2")]
+    parts = [
+        _p(
+            "The designs chosen from the archive by thesis Table 6-3 (ML, MA, MT: the best of one objective; TO-1..3: "
+            "the weighted sums of eq 6.4), in physical units."
+        ),
+        html_table(tradeoffs, columns, "component/tradeoffs"),
+    ]
+    frame_columns = [c for c in tradeoffs.columns if c.startswith("frames_")]
+    if frame_columns:
+        rows = []
+        for _, row in tradeoffs.iterrows():
+            for column in frame_columns:
+                rows.append({"trade-off": row["tradeoff"], "scenario": column[len("frames_") :], "frames": row[column]})
+        paths = pd.DataFrame(rows)
+        parts.append(
+            "<h3>Frames to open in ParaView</h3>"
+            + _p("Each re-run's ParaView series (File > Open, the .pvd file); paths relative to the project folder.")
+            + html_table(paths, ["trade-off", "scenario", "frames"], shown=6)
+        )
+    path = campaign.figure("component", "tradeoff_objectives.png")
+    if path is not None:
+        parts.append(embedded_figure(path))
+    return Section("tradeoffs", "Trade-off designs (thesis Table 6-4)", "\n".join(parts))
+
+
+# --- cells, verification ------------------------------------------------------------------
+
+
+def section_cells(campaign) -> Section:
+    if campaign.cells is None:
+        return Section("cells", "Unit cells", _not_run("cell optimisation", "cells/cells.parquet"))
+    cells = campaign.cells
+    fitted = cells[cells["fit"] == "all"] if "fit" in cells.columns else cells
+    best = fitted.sort_values("e_s", kind="stable").groupby(["tradeoff", "cell"], sort=False).head(1)
+    best = best.sort_values(["tradeoff", "e_s"], kind="stable")
+    feasible = int(fitted["feasible"].astype(bool).sum())
+    parts = [
+        _p(
+            f"{len(cells)} fits: every trade-off x cell type x base material, fitted to all the properties and "
+            f"to single properties (Tables 6-7, 6-8). {feasible} of the {len(fitted)} full fits are feasible "
+            f"(no strut yields or buckles under the trade-off's strain history; utilisation <= 1 with the "
+            f"config's safety factors). Below: the best material of each trade-off and cell type."
+        ),
+        html_table(best, CELL_COLUMNS, "cells/cells", shown=12),
+        "<details><summary>Every fit</summary>"
+        + html_table(cells, [Column("fit"), *CELL_COLUMNS], "cells/cells", shown=0)
+        + "</details>",
+    ]
+    path = campaign.figure("cells", "cell_errors.png")
+    if path is not None:
+        parts.append(embedded_figure(path))
+    return Section("cells", "Unit cells (thesis section 6.2)", "\n".join(parts))
+
+
+def section_verification(campaign) -> Section:
+    if campaign.errors is None:
+        return Section(
+            "verification",
+            "Verification",
+            _not_run("verification of the lattice wheel (thesis section 6.3)", "verify/errors.parquet"),
+        )
+    errors = campaign.errors
+    parts = [
+        _p(
+            "The lattice wheel modelled strut by strut, against the homogeneous wheel (e_k) and the system targets (q_k)."
+        ),
+        html_table(errors, list(errors.columns), "verify/errors" if _has_table("verify/errors") else None),
+    ]
+    parts.extend(embedded_figure(p) for p in campaign.stage_figures("verify"))
+    return Section("verification", "Verification (thesis section 6.3)", "\n".join(parts))
+
+
+def _has_table(name: str) -> bool:
+    from ..columns import CATALOG
+
+    return name in CATALOG
+
+
+# --- the thesis beside the project --------------------------------------------------------
+
+THESIS_COLUMNS = ["quantity", "unit", "thesis", "project", "difference", "status", "reason"]
+
+
+def thesis_rows(comparison: pd.DataFrame) -> pd.DataFrame:
+    """The comparison rows as shown: the difference in % or percentage points."""
+    shown = comparison.copy()
+    relative = shown["difference_kind"] == "relative"
+    shown["difference"] = [
+        f"{format_value(100.0 * d)} %" if rel else f"{format_value(d)} pts"
+        for d, rel in zip(shown["difference"], relative)
+    ]
+    return shown
+
+
+def section_thesis(campaign) -> Section:
+    if campaign.comparison is None:
+        return Section(
+            "thesis", "The thesis beside the project", _not_run("thesis comparison", "thesis_comparison.parquet")
+        )
+    comparison = campaign.comparison
+    counts = comparison["status"].value_counts().to_dict()
+    parts = [
+        _p(
+            f"Every value of the thesis the project reproduces (lunarwheel.thesis_comparison.comparison_table(), the "
+            f"table its tests assert): {len(comparison)} values, "
+            + ", ".join(f"{n} {s}" for s, n in sorted(counts.items()))
+            + ". The difference is project/thesis - 1 in %, or the project's minus the thesis's percentage error in "
+            "points; where it exceeds the tolerance the documented reason is given."
+        )
+    ]
+    shown = thesis_rows(comparison)
+    for table, rows in shown.groupby("table", sort=False):
+        n_diff = int((rows["status"] == "differs").sum())
+        parts.append(
+            f'<details class="thesis" data-table="{html.escape(table)}"><summary>Table {html.escape(table)}: '
+            f"{len(rows)} values, {n_diff} differ</summary>"
+            + html_table(rows, THESIS_COLUMNS, "thesis_comparison", shown=len(rows))
+            + "</details>"
+        )
+    return Section("thesis", "The thesis beside the project", "\n".join(parts))
+
+
+# --- provenance ---------------------------------------------------------------------------
+
+
+def _evaluation_counts(campaign) -> str:
+    folder = campaign.folder / "component"
+    records = []
+    for path in sorted(folder.glob("gen_*/evals/*.json")):
+        with open(path, encoding="utf-8") as stream:
+            records.append(json.load(stream))
+    journal = folder / "evaluations.log"
+    real = journal.read_text(encoding="utf-8").splitlines() if journal.is_file() else []
+    runs = [r for r in records if r.get("status") not in ("absent", "infeasible")]
+    cached = sum(bool(r.get("cached")) for r in runs)
+    parts = [
+        _p(
+            f"{len(records)} evaluation records (design x scenario): {len(runs)} solver runs, {cached} of them served "
+            f"from the evaluation cache (same deck and solver version); {len(real)} runs actually simulated "
+            f"(evaluations.log, including the trade-off re-runs)."
+        )
+    ]
+    if campaign.archive is not None:
+        bad = campaign.archive[campaign.archive["status"] != "ok"]
+        if len(bad):
+            reasons = bad.groupby(["status", "reason"], dropna=False).size().reset_index(name="designs")
+            parts.append(html_table(reasons, ["status", "reason", "designs"], caption="designs not ok, and why"))
+        else:
+            parts.append(_p("Every design evaluated ok."))
+    return "\n".join(parts)
+
+
+def section_provenance(campaign) -> Section:
+    prov = campaign.provenance
+    parts = []
+    if prov is None:
+        parts.append(
+            _not_run("provenance record", "provenance.json")
+            + _p("Rebuild with the workflow (snakemake) to record the commit, config, versions and stage times.")
+        )
+    else:
+        git = prov.get("git") or {}
+        machine = prov.get("machine") or {}
+        libraries = prov.get("libraries") or {}
+        memory = machine.get("memory_bytes")
+        parts.append(
+            key_value_table(
+                [
+                    ("git commit", f"{git.get('commit')}{' (uncommitted changes)' if git.get('dirty') else ''}", ""),
+                    ("commit", str(git.get("describe")), ""),
+                    ("solver", str(prov.get("solver")), ""),
+                    ("libraries", ", ".join(f"{k} {v}" for k, v in libraries.items()), ""),
+                    ("machine", f"{machine.get('host')}: {machine.get('platform')}, {machine.get('processor')}", ""),
+                    ("cores", str(machine.get("cores")), ""),
+                    ("memory", format_value(memory / 2**30) if memory else "–", "GiB"),
+                ]
+            )
+        )
+        from .provenance import stage_times
+
+        stages = stage_times(prov.get("jobs") or [])
+        if stages:
+            frame = pd.DataFrame(stages)
+            frame["started"] = [datetime.fromtimestamp(s, UTC).strftime("%Y-%m-%d %H:%M:%S") for s in frame["start"]]
+            frame["ended"] = [datetime.fromtimestamp(s, UTC).strftime("%H:%M:%S") for s in frame["end"]]
+            columns = [
+                Column("stage"),
+                Column("jobs", "jobs", "-"),
+                Column("started", "started", "UTC"),
+                Column("ended", "ended", "UTC"),
+                Column("span_s", "wall time", "s"),
+                Column("job_seconds", "sum of job times", "s"),
+            ]
+            parts.append("<h3>When and how long each stage ran</h3>" + html_table(frame, columns))
+            parts.append(_p("From Snakemake's job records; jobs of one stage overlap on several cores.", "note"))
+        else:
+            parts.append(_p("No Snakemake job records (the campaign was not run by the workflow here).", "note"))
+        config = prov.get("config")
+        if config is not None:
+            text = json.dumps(config, indent=1, sort_keys=True)
+            parts.append(
+                f"<details><summary>The full resolved config</summary><pre>{html.escape(text)}</pre></details>"
+            )
+    parts.append("<h3>Evaluations</h3>" + _evaluation_counts(campaign))
+    return Section("provenance", "Provenance", "\n".join(parts))
+
+
+SECTIONS = (
+    section_answer,
+    section_system,
+    section_sweeps,
+    section_component,
+    section_progress,
+    section_tradeoffs,
+    section_cells,
+    section_verification,
+    section_thesis,
+    section_provenance,
+)
+
+
+def build_sections(campaign) -> list[Section]:
+    """Every section of the page, in order."""
+    return [make(campaign) for make in SECTIONS]
