@@ -34,7 +34,8 @@ COMMANDS = {
         "local",
     ],
     "cells": ["optimise", "plot"],
-    "report": [],
+    "evaluate": [],
+    "report": ["compare", "provenance"],
 }
 
 
@@ -71,7 +72,7 @@ def test_every_command_answers_help(stage, capsys):
 def test_unknown_stage_and_bad_file_are_one_line(tmp_path):
     done = _run("compnent")
     assert done.returncode == 2 and done.stderr.strip().splitlines() == [
-        "lunarwheel: unknown stage 'compnent' (stages: system, component, cells, report)"
+        "lunarwheel: unknown stage 'compnent' (stages: system, component, cells, evaluate, report)"
     ]
     done = _run(
         "component",

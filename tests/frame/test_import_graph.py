@@ -95,9 +95,11 @@ def test_no_stage_imports_another():
 
 def test_shared_modules_import_no_stage():
     """config, atomic_io and wheelsim sit below the stages; above them are only the command
-    line and the thesis comparison, which computes the project's side of the thesis's tables
-    from the system and cell stages."""
-    above = {"lunarwheel.cli", "lunarwheel.thesis_comparison"}
+    line, the thesis comparison, which computes the project's side of the thesis's tables
+    from the system and cell stages (and the report command that runs it with a campaign's
+    system parameters), and the one-wheel evaluation, which runs a cell's material through
+    the component stage's decks."""
+    above = {"lunarwheel.cli", "lunarwheel.thesis_comparison", "lunarwheel.report.cli", "lunarwheel.wheel_evaluation"}
     offending = [
         f"{module} imports {name}"
         for module, names in import_graph().items()

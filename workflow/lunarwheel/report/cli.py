@@ -23,7 +23,12 @@ __all__ = ["main"]
 
 
 def _build(argv, prog):
-    parser = argparse.ArgumentParser(prog=prog, description="(re)build a campaign's report page")
+    parser = argparse.ArgumentParser(
+        prog=prog,
+        description="(re)build a campaign's report page from its results folder alone",
+        epilog="other commands: compare (the thesis comparison table), provenance (provenance.json); "
+        f"{prog} COMMAND --help for their options",
+    )
     parser.add_argument("campaign_dir", help="results/<campaign>")
     parser.add_argument("output", nargs="?", help="the HTML file to write (default: CAMPAIGN_DIR/report.html)")
     args = parser.parse_args(argv)

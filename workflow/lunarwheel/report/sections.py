@@ -243,10 +243,12 @@ def section_sweeps(campaign) -> Section:
 # --- component level ----------------------------------------------------------------------
 
 
-def _objective_axes(settings):
-    from ..component.evaluators import evaluator_for
-
-    return evaluator_for(settings).front_labels
+# pymoo's objectives of the wheelsim campaign (eq 6.1), as the 3-D front shows them.
+FRONT_AXES = {
+    "F_0": ("max lateral deflection", "mm", 1e3),
+    "F_1": ("1/RMS contact area", "1/m^2", 1.0),
+    "F_2": ("max torsional deflection", "deg", DEG),
+}
 
 
 def section_component(campaign) -> Section:
@@ -270,10 +272,8 @@ def section_component(campaign) -> Section:
                 "note",
             )
         )
-    labels = _objective_axes(settings)
-    f_columns = sorted(c for c in archive.columns if c.startswith("F_"))
-    if len(f_columns) == 3 and pareto is not None:
-        parts.append(_front_3d(archive, pareto, campaign.tradeoffs, labels))
+    if settings["evaluator"] == "wheelsim" and pareto is not None and len(pareto):
+        parts.append(_front_3d(archive, pareto, campaign.tradeoffs))
     for name in ("objective_planes.png", "hypervolume.png"):
         path = campaign.figure("component", name)
         if path is not None:
@@ -291,7 +291,7 @@ def section_component(campaign) -> Section:
     return Section("component", "Component level (thesis section 6.1)", "\n".join(parts))
 
 
-def _front_3d(archive, pareto, tradeoffs, labels) -> str:
+def _front_3d(archive, pareto, tradeoffs) -> str:
     ok = archive[archive["status"] == "ok"].drop_duplicates("design_id")
     on_front = set(pareto["design_id"])
     chosen = {}
@@ -301,14 +301,14 @@ def _front_3d(archive, pareto, tradeoffs, labels) -> str:
     f_columns = ["F_0", "F_1", "F_2"]
     points = []
     for _, row in ok.iterrows():
-        values = [float(row[c]) for c in f_columns]
+        values = [float(row[c]) * FRONT_AXES[c][2] for c in f_columns]
         kind = "tradeoff" if row["design_id"] in chosen else ("pareto" if row["design_id"] in on_front else "archive")
         name = f"{'/'.join(chosen[row['design_id']])} " if row["design_id"] in chosen else ""
         label = f"{name}evaluation {int(row['evaluation'])}: " + ", ".join(
-            f"{labels[c][0]} {format_value(v)} {labels[c][1]}" for c, v in zip(f_columns, values)
+            f"{FRONT_AXES[c][0]} {format_value(v)} {FRONT_AXES[c][1]}" for c, v in zip(f_columns, values)
         )
         points.append((values, kind, label))
-    axes = [f"{labels[c][0]} ({labels[c][1]})" for c in f_columns]
+    axes = [f"{FRONT_AXES[c][0]} ({FRONT_AXES[c][1]})" for c in f_columns]
     return (
         "<h3>Pareto front in 3-D</h3>"
         + pareto_3d(points, axes)
