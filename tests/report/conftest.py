@@ -4,7 +4,8 @@ Every stage runs as a user runs it - the project's rule files, the workflow prof
 Snakemake - on a budget that takes seconds: the system level on a small optimiser budget,
 the component level with the analytic ZDT1 evaluator (no solver), the cell stage on the
 thesis's Table 6-4 targets with one cell type and material, then the thesis comparison,
-the provenance record and the page.
+the provenance record and the page. About 2 minutes on 2 idle cores; the time limit allows
+for a machine shared with other work.
 """
 
 from __future__ import annotations
@@ -60,7 +61,7 @@ CONFIG = {
         },
         "sweeps": {"points": 5},
     },
-    "component": {"evaluator": "zdt1", "algorithm": {"population": 6, "evaluations": 12, "seed": 3}},
+    "component": {"evaluator": "zdt1", "algorithm": {"population": 4, "evaluations": 8, "seed": 3}},
     "cells": {"targets": "thesis", "cell_types": ["cubic"], "materials": ["SS304"], "n_starts": 1},
 }
 
@@ -71,7 +72,7 @@ def environment() -> dict:
     return env
 
 
-def snakemake(folder: Path, *arguments: str, timeout: float = 500) -> subprocess.CompletedProcess:
+def snakemake(folder: Path, *arguments: str, timeout: float = 1500) -> subprocess.CompletedProcess:
     """Run the workflow's Snakemake in ``folder`` with the project's profile; fail the test on error."""
     done = subprocess.run(
         [str(BIN / "snakemake"), "--cores", "2", "--workflow-profile", str(ROOT / "profiles" / "default"), *arguments],

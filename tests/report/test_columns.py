@@ -35,4 +35,3 @@ def test_patterns_describe_families_of_columns():
         column_info("system/optimum", "K_V")
     for table, entries in CATALOG.items():
         assert all(unit and description for _, unit, description in entries), table
-
