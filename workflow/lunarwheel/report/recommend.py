@@ -55,8 +55,9 @@ def recommend(targets, tradeoffs, cells) -> Recommendation:
         design = match.iloc[0] if len(match) else None
     if len(feasible):
         why = (
-            f"{tradeoff}: of the {len(feasible)} cells fitted to every property in which no strut yields or "
-            f"buckles, its {best['cell']} cell of {best['material']} matches its material most closely "
+            f"{tradeoff}: of the {len(feasible)} cells fitted to all their properties (nine, or the four in-plane "
+            f"ones of a planar cell) in which no strut yields or buckles, its {best['cell']} cell of "
+            f"{best['material']} matches its material most closely "
             f"(smallest e_s, eq 6.5)"
         )
     else:
