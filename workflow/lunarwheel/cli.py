@@ -21,7 +21,11 @@ STAGES = {
         "lunarwheel.verification.cli",
         "verification: lattice wheels strut by strut, errors e_k and q_k (thesis 6.3)",
     ),
-    "report": ("lunarwheel.report", "the campaign report: one self-contained HTML page"),
+    "evaluate": (
+        "lunarwheel.wheel_evaluation",
+        "one wheel (geometry, material, optional cell) through the campaign's decks and solver",
+    ),
+    "report": ("lunarwheel.report.cli", "the campaign report: one self-contained HTML page"),
 }
 
 
