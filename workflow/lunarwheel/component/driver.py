@@ -135,6 +135,12 @@ def ask_population(settings: dict, generation: int, previous_algorithm_path=None
     else:
         algorithm = load_state(previous_algorithm_path)
     infills = algorithm.ask()
+    if generation == 0:
+        # pymoo stamps the wall clock at the first ask (for time-based terminations, which
+        # the campaign does not use). A fixed stamp makes the pickled state a function of
+        # the seed and the evaluations alone, so a lost checkpoint is rebuilt byte for byte
+        # (lunarwheel.component.recovery).
+        algorithm.start_time = 0.0
     x = np.asarray(infills.get("X"), dtype=float)
     frame = pd.DataFrame(x, columns=design_columns(settings))
     frame.insert(0, "design_id", [design_hash(row) for row in x])
