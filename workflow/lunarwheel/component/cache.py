@@ -10,17 +10,27 @@ under a temporary name and renamed when complete, so an interrupted run leaves n
 A timeout is not cached (it depends on the limit, not on the deck). Every real (not cached)
 evaluation appends one line to the cache's journal (``evaluations.log``).
 
+One key is evaluated by one process at a time: a job takes the key's lock (a POSIX record
+lock on one byte of ``<cache>/.lock``, released by the kernel when the process dies)
+before it looks the key up, so a twin job (a killed Snakemake's orphan, a restarted Slurm
+job beside the old one) waits for the first and takes its result instead of running the
+solver again. A cached ``result.json`` that does not parse (a disk that lost it) is
+discarded with a message naming it, and the evaluation runs again.
+
 The cache is shared by all the evaluation jobs of a campaign, which is why its folder and
 journal are not the outputs of any one job: the rules name them as parameters.
 """
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import functools
 import hashlib
 import json
 import os
 import shutil
+import sys
 import tempfile
 import time
 from dataclasses import dataclass
@@ -76,6 +86,64 @@ class EvaluationCache:
         finally:
             os.close(fd)
 
+    @contextlib.contextmanager
+    def _key_lock(self, key: str, blocking: bool = True):
+        """Hold the lock of ``key`` (yields False at once if ``blocking`` is false and it is taken)."""
+        self.folder.mkdir(parents=True, exist_ok=True)
+        fd = os.open(self.folder / ".lock", os.O_RDWR | os.O_CREAT, 0o644)
+        # One byte per key, at an offset drawn from the key (48 bits: a collision only
+        # makes two different evaluations wait for each other).
+        offset = int(key[:12], 16)
+        try:
+            try:
+                fcntl.lockf(fd, fcntl.LOCK_EX | fcntl.LOCK_NB, 1, offset)
+            except OSError:
+                if not blocking:
+                    yield False
+                    return
+                print(f"{self.entry(key)}: another process is evaluating it; waiting for its result", file=sys.stderr)
+                fcntl.lockf(fd, fcntl.LOCK_EX, 1, offset)
+            yield True
+        finally:
+            os.close(fd)  # releases the lock
+
+    def cached_result(self, key: str) -> dict | None:
+        """The cached result of ``key``, or None; a corrupt one is discarded (and said so)."""
+        path = self.entry(key) / "result.json"
+        try:
+            with open(path, encoding="utf-8") as stream:
+                result = json.load(stream)
+            if not isinstance(result, dict) or result.get("key") != key or "status" not in result:
+                raise ValueError("not the record of this evaluation")
+        except FileNotFoundError:
+            if self.entry(key).exists():
+                self._discard(key, f"{path}: missing")
+            return None
+        except (ValueError, UnicodeDecodeError) as exc:
+            self._discard(key, f"{path}: truncated or corrupt ({exc})")
+            return None
+        return result
+
+    def _discard(self, key: str, problem: str) -> None:
+        print(f"{problem}: discarded, the evaluation runs again", file=sys.stderr)
+        shutil.rmtree(self.entry(key))
+
+    def remove_leftovers(self) -> list[Path]:
+        """Remove the build folders of killed evaluations (``.tmp-<key>-*``); return them.
+
+        A folder whose key is being evaluated by a live process is kept.
+        """
+        removed = []
+        if not self.folder.is_dir():
+            return removed
+        for path in sorted(self.folder.glob(".tmp-*")):
+            key = path.name[len(".tmp-") :].split("-", 1)[0]
+            with self._key_lock(key, blocking=False) as free:
+                if free:
+                    shutil.rmtree(path, ignore_errors=True)
+                    removed.append(path)
+        return removed
+
     def run(self, deck: str, version: str, run, label: str) -> dict:
         """Return the cached result of ``deck`` under ``version``, or run it once and cache it.
 
@@ -84,11 +152,14 @@ class EvaluationCache:
         ``libraries`` and ``cached``.
         """
         key = evaluation_key(deck, version)
+        with self._key_lock(key):
+            return self._run_locked(key, deck, version, run, label)
+
+    def _run_locked(self, key: str, deck: str, version: str, run, label: str) -> dict:
         final = self.entry(key)
-        if (final / "result.json").exists():
-            with open(final / "result.json", encoding="utf-8") as stream:
-                return {**json.load(stream), "cached": True}
-        self.folder.mkdir(parents=True, exist_ok=True)
+        cached = self.cached_result(key)
+        if cached is not None:
+            return {**cached, "cached": True}
         # Same depth as the final folder, so the deck's relative include resolves in both.
         workdir = Path(tempfile.mkdtemp(prefix=f".tmp-{key}-", dir=self.folder))
         try:
