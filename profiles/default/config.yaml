@@ -8,8 +8,9 @@ replace-workflow-config: true
 # - a job that was running when Snakemake died is run again (its outputs are written
 #   through temporary names, and evaluations are cached by content, so nothing finished
 #   is lost or simulated twice);
-# - no lock directory: a killed Snakemake leaves its lock behind, which would refuse the
-#   restart. Do not start two Snakemake processes on the same results folder.
+# - no Snakemake lock directory: a killed Snakemake leaves it behind, which would refuse
+#   the restart. The workflow takes its own lock instead (results/<campaign>/.lock,
+#   workflow/rules/campaign_state.smk), which the kernel drops when its holder dies.
 rerun-incomplete: true
 nolock: true
 # What makes a finished job run again: its outputs missing or older than an input (mtime),
@@ -19,3 +20,6 @@ rerun-triggers: [mtime, params, input]
 # Infrastructure failures (a job killed by the machine, a full disk) get one more try;
 # a solver failure is a result, not a job failure.
 retries: 1
+# A failed job's log is printed with its error: the one line that names the file and the
+# cause (a full disk, a missing permission) reaches the terminal, not only the log.
+show-failed-logs: true

@@ -65,10 +65,11 @@ slurm-jobname-prefix: lunarwheel
 # A finished job's outputs may take a moment to appear on a network filesystem.
 latency-wait: 30
 
-# Resume, as in profiles/default/config.yaml (repeated so this file also works as
+# Resume and failed-job logs, as in profiles/default/config.yaml (repeated so this file also works as
 # --workflow-profile, which replaces the default profile instead of adding to it).
 replace-workflow-config: true
 rerun-incomplete: true
 nolock: true
 rerun-triggers: [mtime, params, input]
 retries: 1
+show-failed-logs: true

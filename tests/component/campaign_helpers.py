@@ -27,6 +27,7 @@ configfile: "config.yaml"
 include: "{rules}/common.smk"
 include: "{rules}/solver_helpers.smk"
 include: "{rules}/component_helpers.smk"
+include: "{rules}/campaign_state.smk"
 include: "{rules}/solver.smk"
 include: "{rules}/component.smk"
 
