@@ -4,8 +4,12 @@
 index): ids (``evaluation``, ``generation``, ``index``, ``design_id``), the normalised
 design ``x_NN`` and the design in physical units, the objectives, the constraint values
 ``g_compliance`` and ``g_run``, ``status``, ``reason``, ``wall_time_s``, ``solver_version``,
-``libraries`` and the deck hash of each scenario (``deck_hash_<scenario>``, the evaluation
-key). Built only from verified generations; the figures that depend on timing
+``libraries``, and for each scenario the deck hash (``deck_hash_<scenario>``, the evaluation
+key), the solver's one-word ``failure_<scenario>`` (``nan``, ``jacobian``, ``energy``,
+``equilibrium``, ...; None when the run passed or wrote no summary) and
+``failed_checks_<scenario>`` (the checks of ``summary.json``'s ``failed_checks``, comma
+separated; empty when every check passed). Built only from verified generations (every
+sealed file has its recorded SHA-256); the figures that depend on timing
 (``wall_time_s``) are the ones measured when each evaluation actually ran.
 
 ``pareto.parquet``: the archive rows that are feasible (``status == ok``) and not dominated

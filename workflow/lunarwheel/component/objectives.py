@@ -83,6 +83,10 @@ def generation_objectives(settings: dict, population: pd.DataFrame, records: lis
         }
         for s in scenarios:
             row[f"deck_hash_{s}"] = found[s].get("key")
+            # The solver's one-word failure and the checks a run failed (summary.json).
+            row[f"failure_{s}"] = found[s].get("failure")
+            checks = found[s].get("failed_checks")
+            row[f"failed_checks_{s}"] = ",".join(checks) if checks is not None else None
         row.update(evaluator.design_columns(found, status, reason))
         rows.append(row)
     return pd.DataFrame(rows)

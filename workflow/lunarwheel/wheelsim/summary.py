@@ -22,6 +22,8 @@ SUMMARY_FIELDS = (
     "added_mass_ratio",
     "dt_used",
     "steps",
+    "failure",
+    "failed_checks",
 )
 
 
