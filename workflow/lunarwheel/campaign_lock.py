@@ -121,6 +121,15 @@ def hold_campaign_lock(results_dir, say=None) -> dict:
     path = results_dir / LOCK_NAME
     if path in _held:
         return {}
+    try:
+        return _take(results_dir, path, say)
+    except OSError as exc:
+        if exc.filename is not None:
+            raise
+        raise OSError(exc.errno, exc.strerror, os.fspath(path)) from exc
+
+
+def _take(results_dir: Path, path: Path, say) -> dict:
     results_dir.mkdir(parents=True, exist_ok=True)
     fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
     try:
