@@ -76,21 +76,28 @@ def test_flipped_bit_in_a_sealed_checkpoint_is_rebuilt(tmp_path, reference):
 
 @pytest.mark.parametrize(
     ("generations", "damaged", "damage"),
-    [(3, "gen_002", "delete"), (2, "gen_001", "truncate")],
-    ids=["deleted-after-the-last-generation", "truncated-at-the-resume-point"],
+    [(3, "gen_002", "delete"), (2, "gen_001", "truncate"), (3, "gen_002", "remove-folder")],
+    ids=["deleted-after-the-last-generation", "truncated-at-the-resume-point", "generation-removed-by-hand"],
 )
 def test_lost_seal_is_recomputed(tmp_path, reference, generations, damaged, damage):
     folder, component = _campaign(tmp_path, generations)
     state = component / damaged / "state.json"
     if damage == "delete":
         state.unlink()
-    else:
+    elif damage == "truncate":
         state.write_bytes(state.read_bytes()[:40])
+    else:
+        # What a dry run on a damaged seal advises: delete the generation (and later ones).
+        shutil.rmtree(component / damaged)
 
     done = _resume(folder, component, reference)
-    what = "missing" if damage == "delete" else "truncated or corrupt"
-    assert f"{state.relative_to(folder)}: {what}" in done.stderr, done.stderr[-3000:]
-    assert f"rewrote {state.relative_to(folder)}" in done.stderr
+    if damage == "remove-folder":
+        archive = component.relative_to(folder) / "archive.parquet"
+        assert f"removed {archive} (rebuilt from the generations)" in done.stderr, done.stderr[-3000:]
+    else:
+        what = "missing" if damage == "delete" else "truncated or corrupt"
+        assert f"{state.relative_to(folder)}: {what}" in done.stderr, done.stderr[-3000:]
+        assert f"rewrote {state.relative_to(folder)}" in done.stderr
     settings = component_settings(CONFIG["component"])
     assert verified_generations(component, fingerprint(settings)) == 3
     again = run(folder, archive_target(CONFIG), "-n")

@@ -18,9 +18,12 @@ from the first:
    the sealed SHA-256; a file that differs is rewritten (and named), a missing or
    unchained seal is written again. The later generations are then checked against it.
 3. Where that cannot be done (an evaluation record lost or corrupt, a rebuilt file that
-   does not match its seal), the generation and every later one are removed, with the
-   campaign's archive, Pareto set and progress table: Snakemake recomputes them from the
-   previous generation, and every evaluation comes from the cache.
+   does not match its seal), the generation and every later one are removed: Snakemake
+   recomputes them from the previous generation, and every evaluation comes from the
+   cache.
+4. While fewer generations are sealed than the budget asks, the campaign's archive,
+   Pareto set and progress table are removed (they are built from the generations, and
+   Snakemake would otherwise take the campaign for finished).
 
 The generation being evaluated (asked, not yet sealed) is what a resume continues; in it,
 an evaluation record that does not parse is removed (its job runs again, from the cache).
@@ -46,7 +49,7 @@ from .evaluators import evaluator_for
 from .objectives import generation_objectives
 from .progress import front_hypervolume
 from .seal import generation_dir, generation_state, inspect_generation, write_seal
-from .settings import fingerprint
+from .settings import fingerprint, n_generations
 
 __all__ = ["recover_component_state"]
 
@@ -85,11 +88,16 @@ def recover_component_state(component_dir, settings: dict, say=_say) -> list[str
     cache = EvaluationCache(component_dir / "evals", component_dir / "evaluations.log")
     for path in cache.remove_leftovers():
         report(f"removed {path} (the build folder of a killed evaluation)")
-    _mend_generations(component_dir, settings, report)
+    sealed = _mend_generations(component_dir, settings, report)
+    if sealed < n_generations(settings):
+        # Built from generations that are not all there (removed by hand, or a larger
+        # budget): Snakemake would take them for finished and never ask for the rest.
+        _discard_products(component_dir, report)
     return done
 
 
-def _mend_generations(component_dir: Path, settings: dict, report) -> None:
+def _mend_generations(component_dir: Path, settings: dict, report) -> int:
+    """Check and mend the generations in order; return how many are sealed and verified."""
     campaign = fingerprint(settings)
     parent, previous, mended = None, None, False
     generation = 0
@@ -103,7 +111,7 @@ def _mend_generations(component_dir: Path, settings: dict, report) -> None:
             if unsealed:
                 # The generation a resume continues: asked, perhaps partly evaluated.
                 _discard_corrupt_records(gdir, report)
-                return
+                return generation
             if not problems:
                 parent, previous, mended = digest, gdir, False
                 generation += 1
@@ -114,9 +122,10 @@ def _mend_generations(component_dir: Path, settings: dict, report) -> None:
         except _CannotMend as reason:
             report(f"{reason}: generation {generation} and later are removed and recomputed by the workflow")
             _discard_from(component_dir, generation, report)
-            return
+            return generation
         parent, previous, mended = digest, gdir, True
         generation += 1
+    return generation
 
 
 def _previous_algorithm(previous: Path | None):
@@ -232,6 +241,9 @@ def _discard_from(component_dir: Path, generation: int, report) -> None:
         shutil.rmtree(generation_dir(component_dir, later))
         later += 1
     report(f"removed {generation_dir(component_dir, generation)} to gen_{later - 1:03d}")
+
+
+def _discard_products(component_dir: Path, report) -> None:
     for name in _CAMPAIGN_PRODUCTS:
         path = component_dir / name
         if path.exists():
