@@ -51,7 +51,7 @@ def test_what_does_and_does_not_rerun(tmp_path):
     # Cosmetic edit of the rules (a comment and the spacing of a command).
     text = (rules / "component.smk").read_text()
     text = text.replace("> {log} 2>&1", ">  {log}  2>&1").replace(
-        "rule evaluate_design:", "# evaluations\nrule evaluate_design:"
+        "rule evaluate_batch:", "# evaluations\nrule evaluate_batch:"
     )
     (rules / "component.smk").write_text(text)
     assert "Nothing to be done" in _dry_run(folder).stdout
@@ -61,7 +61,7 @@ def test_what_does_and_does_not_rerun(tmp_path):
     (folder / "config.yaml").write_text(yaml.safe_dump(config))
     planned = _dry_run(folder).stdout
     assert "select_tradeoffs" in planned
-    for rule in ("evaluate_design", "ask_population", "tell_generation", "write_mesh"):
+    for rule in ("evaluate_batch", "ask_population", "tell_generation", "write_mesh"):
         assert f"rule {rule}:" not in planned, planned
 
     # Another seed is another campaign: refused, with the folder named.

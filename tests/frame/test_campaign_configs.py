@@ -69,6 +69,6 @@ def test_default_campaign_dry_run_plans_every_stage(tmp_path):
     result = _dry_run(tmp_path, text, quiet=False)
     assert result.returncode == 0, result.stderr[-2000:]
     log = result.stdout + result.stderr
-    for rule in ("optimise_system", "ask_population", "evaluate_design", "tell_generation", "write_report"):
+    for rule in ("optimise_system", "ask_population", "evaluate_batch", "tell_generation", "write_report"):
         assert rule in log
     assert not (ROOT / "results" / "dry-run-check").exists()  # a dry run writes no results

@@ -2,7 +2,7 @@
 # orthotropic material, one wheelsim run per design and scenario.
 #
 # The generation loop. Each generation g is: ask_population (gen_NNN/population.parquet)
-# -> evaluate_design, one job per design x scenario (threads 1: --cores N runs N at once)
+# -> evaluate_batch, one job per batch of evaluations (designs x scenarios, see below)
 # -> collect_objectives (gen_NNN/objectives.parquet) -> tell_generation, a checkpoint
 # (gen_NNN/algorithm.pkl, sealed by gen_NNN/state.json). The archive asks the checkpoint of
 # the first generation that is not yet verified (lunarwheel.component.seal: a hash chain of
@@ -29,8 +29,28 @@
 # the rules name them as parameters. A verified previous generation is passed by name as a
 # parameter too, not as an input, so that the DAG never looks behind it.
 #
-# Cluster grouping: the evaluations can be bundled per generation with
-#   snakemake --groups evaluate_design=evaluations --group-components evaluations=10
+# Job granularity: a generation's designs x scenarios are cut into batches of
+# component.evaluations_per_job consecutive evaluations (lunarwheel.component.evaluate), one
+# evaluate_batch job each, which runs as many at once as it has threads (capped by --cores
+# locally; cpus_per_task on Slurm, profiles/slurm sets them). Every evaluation is still
+# cached on its own in evals/, so a killed batch runs only its missing evaluations again,
+# and the archive is the same whatever the batch size, the threads or the cores.
+#
+# The light steps (a second or two of Python each) run where the main Snakemake process
+# runs, never as cluster jobs: a Slurm job costs several seconds before its step starts.
+
+
+localrules:
+    write_campaign_settings,
+    write_mesh,
+    ask_population,
+    collect_objectives,
+    tell_generation,
+    write_progress,
+    write_archive,
+    select_tradeoffs,
+    write_tradeoffs,
+    plot_component,
 
 
 rule write_campaign_settings:
@@ -77,15 +97,18 @@ rule ask_population:
         "--previous={params.previous:q} --population {output.population} --asked {output.asked} > {log} 2>&1"
 
 
-rule evaluate_design:
+rule evaluate_batch:
     input:
         unpack(component_evaluate_inputs),
     output:
-        record="results/{campaign}/component/gen_{gen}/evals/{index}_{scenario}.json",
+        records="results/{campaign}/component/gen_{gen}/evals/batch_{batch}.json",
     log:
-        "results/{campaign}/logs/evaluate_design/gen_{gen}/{index}_{scenario}.log",
-    threads: 1
+        "results/{campaign}/logs/evaluate_batch/gen_{gen}/batch_{batch}.log",
+    threads: COMPONENT_BATCH_THREADS
+    resources:
+        runtime=component_batch_runtime,
     params:
+        evaluations_per_job=COMPONENT_EVALUATIONS_PER_JOB,
         evals="results/{campaign}/component/evals",
         journal="results/{campaign}/component/evaluations.log",
         solver=COMPONENT_SOLVER,
@@ -93,10 +116,10 @@ rule evaluate_design:
         mesh_info=component_mesh_info_option,
         timeout=COMPONENT_TIMEOUT,
     shell:
-        "lunarwheel component evaluate --campaign {input.campaign} --population {input.population} "
-        "--index {wildcards.index} --scenario {wildcards.scenario} --evals {params.evals} "
-        "--journal {params.journal} --solver={params.solver:q} --mesh={params.mesh:q} "
-        "--mesh-info={params.mesh_info:q} --timeout {params.timeout} --output {output.record} > {log} 2>&1"
+        "lunarwheel component batch --campaign {input.campaign} --population {input.population} "
+        "--batch {wildcards.batch} --evaluations-per-job {params.evaluations_per_job} --workers {threads} "
+        "--evals {params.evals} --journal {params.journal} --solver={params.solver:q} --mesh={params.mesh:q} "
+        "--mesh-info={params.mesh_info:q} --timeout {params.timeout} --output {output.records} > {log} 2>&1"
 
 
 rule collect_objectives:

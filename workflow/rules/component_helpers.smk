@@ -1,7 +1,9 @@
 # Helpers of the component rules (workflow/rules/component.smk): input functions and settings.
 
 import json
+import math
 
+from lunarwheel.component.evaluate import n_batches
 from lunarwheel.component.evaluators import evaluator_for
 from lunarwheel.component.progress import reference_point
 from lunarwheel.component.seal import generation_dir, verified_generations
@@ -26,11 +28,16 @@ COMPONENT_TIMEOUT = COMPONENT["simulation"]["timeout"]
 COMPONENT_HV_REFERENCE = [float(value) for value in reference_point(COMPONENT)]
 COMPONENT_TRADEOFFS = json.dumps(COMPONENT["tradeoffs"], sort_keys=True)
 COMPONENT_SOLVER = COMPONENT["solver"] if COMPONENT_EVALUATOR.uses_solver else ""
+COMPONENT_EVALUATIONS_PER_JOB = COMPONENT["evaluations_per_job"]
+# One solver process per thread; Snakemake lowers it to --cores locally, and
+# profiles/slurm sets it (set-threads) to the CPUs a Slurm job asks for.
+COMPONENT_BATCH_THREADS = COMPONENT_EVALUATIONS_PER_JOB
 
 
 wildcard_constraints:
     gen=r"\d\d\d+",
     index=r"\d+",
+    batch=r"\d+",
     scenario=r"[a-z]+",
     tradeoff=r"ML|MA|MT|TO-1|TO-2|TO-3",
 
@@ -128,14 +135,23 @@ def component_mesh_info_option(wildcards, input):
 
 
 def component_generation_records(wildcards):
-    """Evaluation records of one generation: every design x scenario."""
+    """Evaluation records of one generation: one file per batch of evaluations."""
     return expand(
-        "results/{campaign}/component/gen_{gen}/evals/{index}_{scenario}.json",
+        "results/{campaign}/component/gen_{gen}/evals/batch_{batch}.json",
         campaign=wildcards.campaign,
         gen=wildcards.gen,
-        index=range(COMPONENT["algorithm"]["population"]),
-        scenario=COMPONENT_EVALUATOR.scenarios,
+        batch=range(n_batches(COMPONENT)),
     )
+
+
+def component_batch_runtime(wildcards, threads):
+    """Wall-clock limit of a batch job (min): its rounds of evaluations at the timeout each.
+
+    Above the evaluator's own timeout, so that a slow design is recorded as a timeout
+    instead of the scheduler killing the job; 10 min more for starting and caching.
+    """
+    rounds = math.ceil(COMPONENT_EVALUATIONS_PER_JOB / max(1, threads))
+    return math.ceil(rounds * COMPONENT_TIMEOUT / 60.0) + 10
 
 
 def component_last_state(wildcards):

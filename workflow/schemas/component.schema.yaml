@@ -18,6 +18,18 @@ properties:
     type: string
     description: Path of the wheelsim executable, relative to the project root or absolute.
     default: solver/build/wheelsim
+  evaluations_per_job:
+    type: integer
+    minimum: 1
+    maximum: 100000
+    description: >
+      Evaluations (designs x scenarios, -) run by one evaluation job: consecutive ones of a
+      generation, design by design (2 = one design's both scenarios with wheelsim). A job
+      runs as many at once as it has threads (--cores locally, cpus_per_task on Slurm).
+      It changes no result, only how many jobs, processes and Slurm jobs a generation
+      costs: 20 (a thesis generation in one job) makes the orchestration cost about 1 %
+      of the solver time on config/config.yaml (README, "Speed").
+    default: 20
   geometry:
     type: object
     additionalProperties: false

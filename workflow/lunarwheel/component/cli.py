@@ -8,6 +8,7 @@ settings    write ``campaign.json`` from the component settings (JSON)
 mesh        write the wheel mesh ``mesh.inp`` and ``mesh.json``
 ask         ask one generation: ``population.parquet``, ``asked.pkl``
 evaluate    evaluate one design on one scenario (an evaluation record, JSON)
+batch       evaluate one batch of a generation (its records, a JSON list)
 collect     a generation's records -> ``objectives.parquet``
 tell        tell one generation: ``algorithm.pkl`` and its seal ``state.json``
 progress    ``progress.csv`` from the seals of every generation
@@ -90,6 +91,33 @@ def _evaluate(args):
     print(
         f"{record.get('design_id')} {args.scenario}: {record['status']}{cached} {record.get('reason') or ''}".rstrip()
     )
+
+
+def _batch(args):
+    from ..atomic_io import write_json_atomic
+    from .evaluate import evaluate_batch
+
+    if args.evaluations_per_job < 1:
+        raise ValueError(f"--evaluations-per-job: {args.evaluations_per_job} is below 1")
+    settings = _settings_of(args)
+    settings["evaluations_per_job"] = args.evaluations_per_job
+    records = evaluate_batch(
+        settings,
+        args.population,
+        args.batch,
+        _cache(args),
+        _optional(args.solver),
+        _optional(args.mesh),
+        _optional(args.mesh_info),
+        args.workers,
+    )
+    write_json_atomic(args.output, records)
+    for record in records:
+        cached = " (cached)" if record.get("cached") else ""
+        print(
+            f"{record['index']} {record.get('design_id')} {record['scenario']}: "
+            f"{record['status']}{cached} {record.get('reason') or ''}".rstrip()
+        )
 
 
 def _collect(args):
@@ -266,11 +294,25 @@ def _parser(prog: str) -> argparse.ArgumentParser:
     step.add_argument("--mesh-info", default="", help="mesh.json (wheelsim evaluator)")
     step.add_argument("--output", required=True, help="evaluation record (.json) to write")
 
+    step = command("batch", _batch, "evaluate one batch of a generation's designs x scenarios")
+    campaign(step)
+    cache(step)
+    step.add_argument("--population", required=True, help="population.parquet of the generation")
+    step.add_argument("--batch", type=int, required=True, help="number of the batch (0, 1, ...)")
+    step.add_argument(
+        "--evaluations-per-job", type=int, required=True, help="evaluations of each batch (-), the config's key"
+    )
+    step.add_argument("--workers", type=int, default=1, help="evaluations run at once (-), the job's threads")
+    step.add_argument("--solver", default="", help="wheelsim executable (wheelsim evaluator)")
+    step.add_argument("--mesh", default="", help="mesh.inp (wheelsim evaluator)")
+    step.add_argument("--mesh-info", default="", help="mesh.json (wheelsim evaluator)")
+    step.add_argument("--output", required=True, help="the batch's records (.json list) to write")
+
     step = command("collect", _collect, "collect a generation's objectives")
     campaign(step)
     step.add_argument("--population", required=True, help="population.parquet")
     step.add_argument("--output", required=True, help="objectives.parquet to write")
-    step.add_argument("records", nargs="+", help="evaluation records (.json)")
+    step.add_argument("records", nargs="+", help="evaluation records (.json: one record, or a batch's list)")
 
     step = command("tell", _tell, "tell one generation and seal it")
     campaign(step)

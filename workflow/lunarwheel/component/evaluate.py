@@ -1,8 +1,18 @@
-"""One evaluation of the component campaign: a design of a population on one scenario.
+"""The evaluations of a generation: one design on one scenario, and batches of them.
 
 The design is row ``index`` of ``population.parquet``; the evaluator the settings name
 (:mod:`lunarwheel.component.evaluators`) runs it through the evaluation cache
 (:mod:`lunarwheel.component.cache`), so a design already evaluated is not run again.
+
+A generation's evaluations are numbered design by design, scenario by scenario (design 0
+maneuver, design 0 obstacle, design 1 maneuver, ...) and cut into *batches* of
+``evaluations_per_job`` consecutive ones: each batch is one evaluation job of the workflow
+(one process, one Slurm job), so 2 with the wheelsim evaluator is one design's both
+scenarios and 20 the thesis campaign's whole generation. A batch runs up to ``workers``
+evaluations at once (one solver process each) and returns its records in its own order,
+whatever order they finish in: the records, and so the archive, do not depend on the batch
+size or the number of workers. Each evaluation is cached on its own, so a batch that is
+killed runs only its missing evaluations again.
 
 Statuses: ``ok``; ``failed`` (wheelsim exit 2 or 3, or a crash signal, with the solver's
 one-line reason); ``timeout`` (the run exceeded the configured wall-clock limit and was
@@ -15,11 +25,57 @@ fails and Snakemake's ``--retries`` may run it again.
 
 from __future__ import annotations
 
+import math
+from concurrent.futures import FIRST_EXCEPTION, ThreadPoolExecutor, wait
+
 import numpy as np
 
 from .evaluators import evaluator_for
 
-__all__ = ["evaluate_design"]
+__all__ = ["evaluate_design", "evaluate_batch", "batch_members", "n_batches"]
+
+
+def _evaluations(settings: dict) -> list[tuple[int, str]]:
+    """Every (index, scenario) of a generation, in the order batches are cut from."""
+    scenarios = evaluator_for(settings).scenarios
+    return [(index, scenario) for index in range(settings["algorithm"]["population"]) for scenario in scenarios]
+
+
+def n_batches(settings: dict) -> int:
+    """Evaluation jobs of one generation: population x scenarios in batches of ``evaluations_per_job``."""
+    return math.ceil(len(_evaluations(settings)) / settings["evaluations_per_job"])
+
+
+def batch_members(settings: dict, batch: int) -> list[tuple[int, str]]:
+    """The (index, scenario) pairs of batch ``batch`` of a generation.
+
+    Raises
+    ------
+    ValueError
+        If the generation has no such batch.
+    """
+    size, total = settings["evaluations_per_job"], n_batches(settings)
+    if not 0 <= batch < total:
+        raise ValueError(f"batch {batch} does not exist: a generation has batches 0 to {total - 1}")
+    return _evaluations(settings)[batch * size : (batch + 1) * size]
+
+
+def _read_population(population_path) -> list[dict]:
+    # pyarrow alone: an evaluation job does not pay for importing pandas.
+    import pyarrow.parquet as pq
+
+    return pq.read_table(population_path).to_pylist()
+
+
+def _evaluate_row(settings, population, index, scenario, cache, solver, mesh, mesh_info) -> dict:
+    if index >= len(population):
+        return {"index": index, "scenario": scenario, "status": "absent", "reason": "not asked"}
+    row = population[index]
+    x = np.array([row[c] for c in row if c.startswith("x_")], dtype=float)
+    record = {"generation": int(row["generation"]), "index": index, "design_id": row["design_id"], "scenario": scenario}
+    label = f"design={row['design_id']} scenario={scenario}"
+    result = evaluator_for(settings).evaluate(x, scenario, cache, label, solver, mesh, mesh_info)
+    return {**record, **result}
 
 
 def evaluate_design(
@@ -45,15 +101,39 @@ def evaluate_design(
         ``status``, ``reason``, ``key``, ``version``, ``wall_time_s`` (s), ``cached``,
         ``g_compliance`` (-) and the evaluator's figures.
     """
-    # pyarrow alone: an evaluation job does not pay for importing pandas.
-    import pyarrow.parquet as pq
+    population = _read_population(population_path)
+    return _evaluate_row(settings, population, index, scenario, cache, solver, mesh, mesh_info)
 
-    population = pq.read_table(population_path).to_pylist()
-    if index >= len(population):
-        return {"index": index, "scenario": scenario, "status": "absent", "reason": "not asked"}
-    row = population[index]
-    x = np.array([row[c] for c in row if c.startswith("x_")], dtype=float)
-    record = {"generation": int(row["generation"]), "index": index, "design_id": row["design_id"], "scenario": scenario}
-    label = f"design={row['design_id']} scenario={scenario}"
-    result = evaluator_for(settings).evaluate(x, scenario, cache, label, solver, mesh, mesh_info)
-    return {**record, **result}
+
+def evaluate_batch(
+    settings: dict, population_path, batch: int, cache, solver=None, mesh=None, mesh_info=None, workers: int = 1
+) -> list[dict]:
+    """Evaluate batch ``batch`` of a population, up to ``workers`` evaluations at once (cached).
+
+    Returns the records of :func:`evaluate_design`, in the order of :func:`batch_members`.
+    An evaluation that raises (the solver cannot be run) stops the batch: the evaluations
+    already running finish and are cached, the others are not started, and the first
+    error is raised.
+    """
+    if workers < 1:
+        raise ValueError(f"workers: {workers} is below 1")
+    members = batch_members(settings, batch)
+    population = _read_population(population_path)
+
+    def run(member):
+        index, scenario = member
+        return _evaluate_row(settings, population, index, scenario, cache, solver, mesh, mesh_info)
+
+    if workers == 1 or len(members) == 1:
+        return [run(member) for member in members]
+    # Threads, not processes: each one waits on its own solver process (the GIL is free
+    # meanwhile); the Python work per evaluation (deck text, reading the summary) is small.
+    with ThreadPoolExecutor(max_workers=min(workers, len(members))) as pool:
+        futures = [pool.submit(run, member) for member in members]
+        done, _ = wait(futures, return_when=FIRST_EXCEPTION)
+        failed = [future for future in futures if future in done and future.exception() is not None]
+        if failed:
+            for future in futures:
+                future.cancel()
+            raise failed[0].exception()
+    return [future.result() for future in futures]

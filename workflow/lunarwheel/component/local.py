@@ -1,8 +1,8 @@
 """The component campaign in one process, without Snakemake.
 
 The same steps, files and package functions as the Snakemake rules
-(``workflow/rules/component.smk``), run one after the other: ask, every evaluation, collect,
-tell, generation by generation, then the progress table and the archive. It resumes from
+(``workflow/rules/component.smk``), run one after the other: ask, every batch of
+evaluations, collect, tell, generation by generation, then the progress table and the archive. It resumes from
 the last verified generation like the workflow does. Useful on a machine without
 Snakemake, to fabricate a long campaign for scale checks, and as the uninterrupted
 reference the workflow's resumed runs are compared with.
@@ -18,7 +18,7 @@ from ..atomic_io import write_json_atomic, write_parquet_atomic
 from .archive import write_archive
 from .cache import EvaluationCache
 from .driver import ask_step, tell_step
-from .evaluate import evaluate_design
+from .evaluate import evaluate_batch, n_batches
 from .evaluators import evaluator_for
 from .mesh import write_wheel_mesh
 from .objectives import generation_objectives
@@ -30,9 +30,17 @@ __all__ = ["run_campaign_local"]
 
 
 def run_campaign_local(
-    component_dir, settings: dict, stop: int | None = None, solver: str | None = None, archive: bool = True
+    component_dir,
+    settings: dict,
+    stop: int | None = None,
+    solver: str | None = None,
+    archive: bool = True,
+    workers: int = 1,
 ) -> int:
     """Run generations up to ``stop`` (default: the whole budget); return generations done.
+
+    Each batch of ``evaluations_per_job`` evaluations runs ``workers`` at once, as an
+    evaluation job with that many threads does.
 
     Writes exactly the files of the workflow under ``component_dir``
     (``results/<campaign>/component``): ``progress.csv`` after every generation, and
@@ -63,14 +71,12 @@ def run_campaign_local(
             gdir / "asked.pkl",
         )
         records = []
-        for index in range(settings["algorithm"]["population"]):
-            for scenario in evaluator.scenarios:
-                record = evaluate_design(
-                    settings, gdir / "population.parquet", index, scenario, cache, solver, mesh, mesh_info
-                )
-                write_json_atomic(gdir / "evals" / f"{index}_{scenario}.json", record)
-                if record["status"] != "absent":
-                    records.append(record)
+        for batch in range(n_batches(settings)):
+            batch_records = evaluate_batch(
+                settings, gdir / "population.parquet", batch, cache, solver, mesh, mesh_info, workers
+            )
+            write_json_atomic(gdir / "evals" / f"batch_{batch}.json", batch_records)
+            records += [record for record in batch_records if record["status"] != "absent"]
         population = pd.read_parquet(gdir / "population.parquet")
         write_parquet_atomic(gdir / "objectives.parquet", generation_objectives(settings, population, records))
         tell_step(

@@ -25,11 +25,12 @@ __all__ = ["PLACEHOLDER_F", "generation_objectives", "read_records"]
 
 
 def read_records(paths) -> list[dict]:
-    """Load evaluation records (JSON files)."""
+    """Load evaluation records (JSON files: one record, or the list of a batch job)."""
     records = []
     for path in paths:
         with open(path, encoding="utf-8") as stream:
-            records.append(json.load(stream))
+            loaded = json.load(stream)
+        records.extend(loaded if isinstance(loaded, list) else [loaded])
     return records
 
 

@@ -34,8 +34,9 @@ SCHEMA_PATH = Path(__file__).resolve().parents[2] / "schemas" / "component.schem
 # Keys that do not change any evaluation or any generation of the optimiser: the budget
 # (a larger budget extends a campaign, a smaller one stops it earlier, both with the same
 # first generations), the per-run timeout, the trade-off weights and the progress
-# reference point, all applied after the loop.
+# reference point, all applied after the loop; and how the evaluations are cut into jobs.
 NON_DEFINING_KEYS = (
+    ("evaluations_per_job",),
     ("algorithm", "evaluations"),
     ("simulation", "timeout"),
     ("tradeoffs",),
