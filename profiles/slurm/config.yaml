@@ -21,33 +21,25 @@ default-resources:
   runtime: 30
   mem_mb: 1000
   cpus_per_task: threads
-# Per rule. An evaluation's runtime must exceed the campaign's `simulation.timeout` (default
-# 7200 s = 120 min): the evaluator then records a slow design as `timeout` and the campaign
-# goes on, instead of Slurm killing the job. Lower both together for short runs.
+# Per rule. An evaluate_batch job asks for its own runtime (workflow/rules/
+# component_helpers.smk): its rounds of evaluations (evaluations / threads, rounded up) at
+# the campaign's `simulation.timeout` each (default 7200 s), plus 10 min, so that a slow
+# design is recorded as `timeout` and the campaign goes on instead of Slurm killing the
+# job. A trade-off re-run is one solver run: the timeout plus 10 min. Lower the timeout for
+# short runs and both follow.
 set-resources:
-  evaluate_design:
-    runtime: 130
   rerun_tradeoff:
     runtime: 130
 
-# Each evaluation is its own Slurm job, so a generation's evaluations run side by side.
-# To bundle them instead into one Slurm job per generation (fewer, longer jobs, for a
-# scheduler that penalises many short ones), uncomment the block below and set
-# `evaluations` (evaluations per Slurm job) to at least population x scenarios (20 for the
-# thesis campaign). Inside a group job the plugin runs the members one after the other,
-# on one CPU: the local cpus_per_task limit makes Snakemake ask for one CPU and the sum of
-# the members' runtimes (without it: one CPU per member and only the longest runtime).
-# Do not set `evaluations` below a generation's evaluations with Snakemake 9.27.1: it
-# merges the groups again each time the DAG is updated, so a generation runs in larger,
-# overlapping group jobs and some evaluations run twice at once (README, "Cluster").
-# groups:
-#   evaluate_design: evaluations
-# group-components:
-#   evaluations: 20
-# resources:
-#   cpus_per_task: 1
-# set-resource-scopes:
-#   cpus_per_task: local
+# Job granularity. The evaluations per Slurm job are the campaign's
+# `component.evaluations_per_job` (config file; default 20 = a thesis generation in one
+# job); here, the CPUs each such job asks for: it runs that many solver processes at once.
+# A Slurm job costs about 10 s before its first evaluation starts (Snakemake starts twice
+# on the node), on every CPU it holds, so CPUs idle per evaluation ~ 10 s x threads /
+# evaluations_per_job: 4 CPUs and 20 evaluations is a generation in one job in 5 rounds.
+# More threads give a shorter generation for more idle CPU time (README, "Cluster").
+set-threads:
+  evaluate_batch: 4
 
 # Job states. `squeue` works on clusters without accounting (there `sacct` exits 1, which
 # the plugin takes for "still running": the campaign hangs although every job has ended).

@@ -1,14 +1,19 @@
 """Benchmarks of the component campaign's orchestration (run by hand, not in CI).
 
-    .venv/bin/python tests/bench/bench_campaign.py [--skip-speedup] [--skip-scale] [--full]
+    .venv/bin/python tests/bench/bench_campaign.py [--campaigns default thesis] [--per-job 1 20]
+        [--cores 1 2] [--generations 2] [--skip-campaigns] [--skip-overhead] [--skip-scale] [--full]
 
-1. speed-up: one generation (population 10, 20 wheelsim runs) is asked once; the batch of
-   its 20 evaluation jobs is then run by Snakemake with --cores 1 and with --cores 2, each
-   from a fresh copy (empty evaluation cache). Reports both wall times and the ratio
-   (target >= 1.8 on an otherwise idle 2-core machine).
-2. overhead: the same for 20 ZDT1 evaluations with --cores 1 (the analytic evaluation
-   itself takes microseconds): wall time per evaluation job = the orchestration overhead
-   (Snakemake scheduling, a Python process per job, the record files).
+1. campaigns: the first generations of config/config.yaml ("default") and config/thesis.yaml
+   ("thesis") on the real solver, run by Snakemake from a fresh folder (empty evaluation
+   cache) to their archive, for each evaluations_per_job and each --cores. Prints per run the
+   campaign's wall time W, the solver time S (the sum of the evaluations' own wall times,
+   from their records), evaluations per hour, and the orchestration overhead: the core time
+   not spent in the solver, cores x W - S, per evaluation and as a share of S. It holds
+   Snakemake's start and DAG updates, the ask, collect and tell jobs, the Python start of
+   each evaluation job and the cores idle at the end of a generation.
+2. overhead: one generation of 20 ZDT1 evaluations with --cores 1 (an analytic evaluation
+   takes microseconds), for each evaluations_per_job: the wall time per evaluation is the
+   orchestration overhead of the evaluation jobs alone.
 3. scale: dry run of a 600-generation, 60-variable campaign after 599 verified generations.
 4. --full: the embedded default campaign on the real solver, end to end (the slow test of
    tests/component/test_campaign_wheelsim.py), wall time.
@@ -54,67 +59,104 @@ def _timed(folder: Path, cores: int, *targets: str, cpu: dict | None = None) -> 
     return time.perf_counter() - start
 
 
-def _evaluation_time(folder: Path, records) -> float:
-    """Sum of the evaluations' own wall times (s), from their records."""
-    return sum(json.loads((folder / r).read_text()).get("wall_time_s") or 0.0 for r in records)
+def _records(folder: Path) -> list[dict]:
+    """Every evaluation record of a campaign folder (the batch files of every generation)."""
+    records = []
+    for path in sorted(folder.glob("results/*/component/gen_*/evals/batch_*.json")):
+        records += json.loads(path.read_text())
+    return [r for r in records if r["status"] != "absent"]
 
 
-def _prepared_generation(root: Path, component: dict) -> tuple[Path, list[str]]:
-    """A workflow folder with generation 0 asked (and the mesh written), nothing evaluated."""
-    config = {"campaign": "bench", "component": component}
-    folder = make_workflow(root / "prepared", config)
-    base = "results/bench/component"
-    prepare = [f"{base}/gen_000/population.parquet"]
-    if component["evaluator"] == "wheelsim":
-        prepare.append(f"{base}/mesh/mesh.json")
-    _timed(folder, 1, *prepare)
-    scenarios = ["maneuver", "obstacle"] if component["evaluator"] == "wheelsim" else ["analytic"]
-    records = [
-        f"{base}/gen_000/evals/{i}_{s}.json" for i in range(component["algorithm"]["population"]) for s in scenarios
-    ]
-    return folder, records
+def _campaign_config(name: str, generations: int, per_job: int) -> dict:
+    """The campaign's own config file, cut to its first ``generations``, with absolute solver path."""
+    import yaml
+
+    with open(ROOT / "config" / CAMPAIGNS[name], encoding="utf-8") as stream:
+        config = yaml.safe_load(stream)
+    component = config["component"]
+    component["solver"] = str(SOLVER)
+    component["evaluations_per_job"] = per_job
+    population = component.get("algorithm", {}).get("population", 10)
+    component.setdefault("algorithm", {})["evaluations"] = population * generations
+    return {"campaign": name, "component": component}
 
 
-def _batch(root: Path, component: dict, cores_list) -> dict:
-    prepared, records = _prepared_generation(root, component)
-    times, cpu, concurrency = {}, {}, {}
-    for cores in cores_list:
-        copy = root / f"cores{cores}"
-        shutil.copytree(prepared, copy)
+CAMPAIGNS = {"default": "config.yaml", "thesis": "thesis.yaml"}
+
+# wheelsim behind a wrapper that appends the CPU time (user + system, s) of each run to
+# CPU_LOG: the solver's own CPU time, apart from the campaign's. The wrapper's own Python
+# start is not in it, so it counts as orchestration.
+TIMING_SOLVER = """#!{python}
+import os, resource, subprocess, sys
+code = subprocess.call([{solver!r}, *sys.argv[1:]])
+if sys.argv[1:] != ["--version"]:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    fd = os.open({log!r}, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+    os.write(fd, f"{{usage.ru_utime + usage.ru_stime:.6f}}\\n".encode())
+    os.close(fd)
+sys.exit(code)
+"""
+
+
+def _timing_solver(folder: Path) -> tuple[Path, Path]:
+    """The wrapper around wheelsim (same --version, so the same evaluation keys) and its log."""
+    folder.mkdir(parents=True, exist_ok=True)
+    wrapper, log = folder / "wheelsim-timed", folder / "solver-cpu.log"
+    wrapper.write_text(TIMING_SOLVER.format(python=sys.executable, solver=str(SOLVER), log=str(log)))
+    wrapper.chmod(0o755)
+    return wrapper, log
+
+
+def bench_campaigns(root: Path, names, per_jobs, cores_list, generations: int) -> None:
+    print(f"campaigns: first {generations} generations on wheelsim, fresh evaluation cache each run")
+    print("  wall: overhead = cores x campaign wall - sum of the evaluations' wall times (S)")
+    print("  CPU:  overhead = CPU of the campaign's processes - CPU of the solver runs")
+    print(
+        f"{'campaign':<8} {'per job':>7} {'cores':>5} {'evals':>5} {'wall s':>7} {'S s':>7} {'evals/h':>7} "
+        f"{'wall overhead s/eval':>20} {'share':>6} {'CPU overhead s/eval':>19} {'share':>6}  load"
+    )
+    for name in names:
+        for per_job in per_jobs:
+            for cores in cores_list:
+                config = _campaign_config(name, generations, per_job)
+                run = root / f"{name}-{per_job}-{cores}"
+                solver, cpu_log = _timing_solver(run / "timing")
+                config["component"]["solver"] = str(solver)
+                folder = make_workflow(run / "wf", config)
+                used = {}
+                wall = _timed(folder, cores, f"results/{name}/component/archive.parquet", cpu=used)
+                records = _records(folder)
+                n = len(records)
+                solver_wall = sum(r.get("wall_time_s") or 0.0 for r in records if not r.get("cached"))
+                solver_cpu = sum(float(line) for line in cpu_log.read_text().split()) if cpu_log.exists() else 0.0
+                wall_overhead, cpu_overhead = cores * wall - solver_wall, used["cpu"] - solver_cpu
+                print(
+                    f"{name:<8} {per_job:>7} {cores:>5} {n:>5} {wall:>7.1f} {solver_wall:>7.1f} {n / wall * 3600:>7.0f} "
+                    f"{wall_overhead / n:>20.3f} {wall_overhead / solver_wall:>6.1%} "
+                    f"{cpu_overhead / n:>19.3f} {cpu_overhead / solver_cpu:>6.1%}  {os.getloadavg()[0]:.1f}",
+                    flush=True,
+                )
+                shutil.rmtree(run)
+
+
+def bench_overhead(root: Path, per_jobs) -> None:
+    for per_job in per_jobs:
+        component = {
+            "evaluator": "zdt1",
+            "evaluations_per_job": per_job,
+            "algorithm": {"population": 20, "evaluations": 20, "seed": 1},
+        }
+        folder = make_workflow(root / f"overhead{per_job}", {"campaign": "bench", "component": component})
+        base = "results/bench/component/gen_000"
+        _timed(folder, 1, f"{base}/population.parquet")
         used = {}
-        times[cores] = _timed(copy, cores, *records, cpu=used)
-        cpu[cores] = used["cpu"]
-        # Evaluations running at once on average: independent of how loaded the machine is.
-        concurrency[cores] = _evaluation_time(copy, records) / times[cores]
-    return {"times": times, "cpu": cpu, "concurrency": concurrency, "n": len(records)}
-
-
-def bench_speedup(root: Path) -> None:
-    component = {
-        "evaluator": "wheelsim",
-        "solver": str(SOLVER),
-        "mesh": {"radial": 4, "circumferential": 48, "axial": 4},
-        "algorithm": {"population": 10, "evaluations": 10, "seed": 1},
-    }
-    result = _batch(root / "speedup", component, (1, 2))
-    t1, t2 = result["times"][1], result["times"][2]
-    c1, c2 = result["concurrency"][1], result["concurrency"][2]
-    print(
-        f"speed-up: {result['n']} wheelsim evaluations: --cores 1 {t1:.1f} s, --cores 2 {t2:.1f} s, "
-        f"ratio {t1 / t2:.2f}; evaluations running at once {c1:.2f} and {c2:.2f}; "
-        f"CPU {result['cpu'][1]:.1f} s and {result['cpu'][2]:.1f} s; load average {os.getloadavg()[0]:.1f}"
-    )
-
-
-def bench_overhead(root: Path) -> None:
-    component = {"evaluator": "zdt1", "algorithm": {"population": 20, "evaluations": 20, "seed": 1}}
-    result = _batch(root / "overhead", component, (1,))
-    t1 = result["times"][1]
-    print(
-        f"overhead: {result['n']} ZDT1 evaluation jobs with --cores 1: {t1:.1f} s wall, "
-        f"{t1 / result['n']:.2f} s wall and {result['cpu'][1] / result['n']:.2f} s CPU per evaluation job; "
-        f"load average {os.getloadavg()[0]:.1f}"
-    )
+        wall = _timed(folder, 1, f"{base}/objectives.parquet", cpu=used)
+        print(
+            f"overhead: 20 ZDT1 evaluations, {per_job} per job, --cores 1: {wall:.1f} s wall, "
+            f"{wall / 20:.3f} s wall and {used['cpu'] / 20:.3f} s CPU per evaluation (with the collect job); "
+            f"load average {os.getloadavg()[0]:.1f}",
+            flush=True,
+        )
 
 
 def bench_scale(root: Path) -> None:
@@ -161,17 +203,21 @@ def bench_full(root: Path) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--skip-speedup", action="store_true")
+    parser.add_argument("--campaigns", nargs="+", choices=sorted(CAMPAIGNS), default=["default", "thesis"])
+    parser.add_argument("--per-job", nargs="+", type=int, default=[1, 20], help="evaluations_per_job values")
+    parser.add_argument("--cores", nargs="+", type=int, default=[1, 2])
+    parser.add_argument("--generations", type=int, default=2)
+    parser.add_argument("--skip-campaigns", action="store_true")
     parser.add_argument("--skip-overhead", action="store_true")
     parser.add_argument("--skip-scale", action="store_true")
     parser.add_argument("--full", action="store_true")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="bench_campaign_") as tmp:
         root = Path(tmp)
-        if not args.skip_speedup:
-            bench_speedup(root)
+        if not args.skip_campaigns:
+            bench_campaigns(root, args.campaigns, args.per_job, args.cores, args.generations)
         if not args.skip_overhead:
-            bench_overhead(root)
+            bench_overhead(root, args.per_job)
         if not args.skip_scale:
             bench_scale(root)
         if args.full:

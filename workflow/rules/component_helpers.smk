@@ -3,7 +3,7 @@
 import json
 import math
 
-from lunarwheel.component.evaluate import n_batches
+from lunarwheel.component.evaluate import batch_members, n_batches
 from lunarwheel.component.evaluators import evaluator_for
 from lunarwheel.component.progress import reference_point
 from lunarwheel.component.seal import generation_dir, verified_generations
@@ -150,7 +150,8 @@ def component_batch_runtime(wildcards, threads):
     Above the evaluator's own timeout, so that a slow design is recorded as a timeout
     instead of the scheduler killing the job; 10 min more for starting and caching.
     """
-    rounds = math.ceil(COMPONENT_EVALUATIONS_PER_JOB / max(1, threads))
+    members = len(batch_members(COMPONENT, int(wildcards.batch)))
+    rounds = math.ceil(members / max(1, threads))
     return math.ceil(rounds * COMPONENT_TIMEOUT / 60.0) + 10
 
 
