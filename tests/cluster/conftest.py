@@ -20,11 +20,15 @@ from slurm_cluster import SingleNodeSlurm, unavailable_reason  # noqa: E402
 
 @pytest.fixture(scope="session")
 def slurm():
-    """The running cluster (munged, slurmctld, slurmd), stopped by PID at the end."""
+    """The running cluster (munged, slurmctld, slurmd), stopped by PID at the end.
+
+    8 announced CPUs: the failing-solver campaign's batch job (the profile's 4 threads) runs
+    beside the other tests' jobs.
+    """
     reason = unavailable_reason()
     if reason:
         if os.environ.get("LUNARWHEEL_REQUIRE_SLURM") == "1":
             pytest.fail(f"LUNARWHEEL_REQUIRE_SLURM=1 but {reason}")
         pytest.skip(reason)
-    with SingleNodeSlurm() as cluster:
+    with SingleNodeSlurm(cpus=8) as cluster:
         yield cluster

@@ -14,19 +14,17 @@ import time
 from pathlib import Path
 
 import pytest
-import yaml
 from campaign_helpers import BIN, ROOT, environment
 
 __all__ = [
     "SLURM_PROFILE",
     "DEFAULT_PROFILE",
-    "grouping_options",
     "slurm_command",
     "start_campaign",
     "wait_campaign",
     "run_campaign",
     "kill_session",
-    "group_jobs",
+    "batch_jobs",
     "log_keys",
 ]
 
@@ -45,21 +43,6 @@ def slurm_command(*targets: str, options: tuple[str, ...] = ()) -> list[str]:
         str(DEFAULT_PROFILE),
         *options,
     ]
-
-
-def grouping_options() -> tuple[str, ...]:
-    """The profile's commented-out grouping block, uncommented, as command-line options."""
-    lines = (SLURM_PROFILE / "config.yaml").read_text().splitlines()
-    start = lines.index("# groups:")
-    block = []
-    for line in lines[start:]:
-        if not line.startswith("# "):
-            break
-        block.append(line[2:])
-    options = []
-    for key, values in yaml.safe_load("\n".join(block)).items():
-        options += [f"--{key}", *(f"{name}={value}" for name, value in values.items())]
-    return tuple(options)
 
 
 def _next_log(folder: Path) -> Path:
@@ -115,15 +98,16 @@ def kill_session(process: subprocess.Popen) -> None:
     process.wait()
 
 
-def group_jobs(log: Path) -> list[list[str]]:
-    """The outputs of each group job a Snakemake log announces, in order."""
-    groups = []
-    for line in log.read_text().splitlines():
-        if "Group job " in line:
-            groups.append([])
-        elif groups and line.strip().startswith("output: ") and "/evals/" in line:
-            groups[-1].append(line.split("output: ", 1)[1].strip())
-    return groups
+def batch_jobs(cluster, folder: Path, state: str = "RUNNING") -> list[int]:
+    """Slurm job ids of the campaign's evaluate_batch jobs in ``state``, oldest first.
+
+    The plugin's job comment (squeue's %k) starts with ``rule_<rule name>``.
+    """
+    return sorted(
+        int(job)
+        for job, job_state, comment, _ in cluster.active_jobs(folder)
+        if comment.startswith("rule_evaluate_batch") and job_state == state
+    )
 
 
 def log_keys(component: Path) -> list[str]:

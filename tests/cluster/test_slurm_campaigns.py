@@ -1,23 +1,23 @@
 """Campaigns on a real Slurm are as trustworthy as local ones: same archive, same resume.
 
-Every campaign runs through ``profiles/slurm`` (executor, resources, status command) on a
-private single-node Slurm (``slurm_cluster.py``); the wheelsim one also with the profile's
-grouping block uncommented (a generation's evaluations in one Slurm job). Each archive is
-compared with the package's in-process runner on the same config (the reference the local
-workflow is shown equal to in tests/component/test_campaign_exact.py), all columns but the
-measured wall time:
+Every campaign runs through ``profiles/slurm`` (executor, resources, status command, the
+threads of an evaluation batch) on a private single-node Slurm (``slurm_cluster.py``), with
+the evaluations one per Slurm job (``component.evaluations_per_job: 1``) or batched (the
+default, a generation in one Slurm job). Each archive is compared with the package's
+in-process runner on the same config (the reference the local workflow is shown equal to in
+tests/component/test_campaign_exact.py), all columns but the measured wall time:
 
-- ZDT1: Snakemake is SIGKILLed with all its processes during the evaluations (a lost login
-  node); its Slurm jobs live on. Once they have ended, the same command finishes the
-  campaign.
-- wheelsim (a tiny real mesh), grouped: the running group job of the generation's
-  evaluations is cancelled with ``scancel``, and so is its retry, until Snakemake gives up;
-  the same command finishes.
+- ZDT1, one evaluation per Slurm job: Snakemake is SIGKILLed with all its processes during
+  the evaluations (a lost login node); its Slurm jobs live on. Once they have ended, the
+  same command finishes the campaign.
+- wheelsim (a tiny real mesh), batched, the batch job on one CPU (its evaluations one after
+  the other): the running batch job is cancelled with ``scancel`` once an evaluation of it
+  has finished, and so is its retry, until Snakemake gives up; the same command finishes.
 - a failing solver (tests/component/fake_wheelsim.py: exit 2, exit 3, hangs past the
-  timeout) inside Slurm jobs: the failures are recorded as they are in process, and the
-  generation is told and archived with its good designs. This campaign starts with the
-  module and runs beside the others: a campaign is a chain of short jobs that mostly wait
-  on Python start-up, so the node (4 announced CPUs) has room for two.
+  timeout) inside a batch job on the profile's 4 CPUs: the failures are recorded as they
+  are in process, and the generation is told and archived with its good designs. This
+  campaign starts with the module and runs beside the others: a campaign is a chain of
+  short jobs that mostly wait on Python start-up, so the node (8 announced CPUs) has room.
 
 In the first two, ``evaluations.log`` (one line per evaluation actually run) must name
 every key of the archive exactly once: nothing finished is run twice.
@@ -30,8 +30,7 @@ import pandas as pd
 import pytest
 from campaign_helpers import ROOT, archive_target, comparable, make_workflow, zdt1_config
 from slurm_campaign import (
-    group_jobs,
-    grouping_options,
+    batch_jobs,
     kill_session,
     log_keys,
     run_campaign,
@@ -59,6 +58,7 @@ def _assert_each_key_once(component, archive: pd.DataFrame, scenarios) -> None:
 
 def test_killed_snakemake_resumes_on_slurm(slurm, tmp_path):
     config = zdt1_config("killed", population=4, evaluations=4, seed=5)
+    config["component"]["evaluations_per_job"] = 1
     folder = make_workflow(tmp_path / "wf", config)
     component = folder / "results" / "killed" / "component"
     command = slurm_command(archive_target(config))
@@ -82,7 +82,7 @@ def test_killed_snakemake_resumes_on_slurm(slurm, tmp_path):
 
 
 @pytest.mark.skipif(not SOLVER.exists(), reason="wheelsim not built (make -C solver)")
-def test_cancelled_job_resumes_on_slurm_with_wheelsim(slurm, tmp_path):
+def test_cancelled_batch_job_resumes_on_slurm_with_wheelsim(slurm, tmp_path):
     component_config = {
         "evaluator": "wheelsim",
         "solver": str(SOLVER),
@@ -92,37 +92,34 @@ def test_cancelled_job_resumes_on_slurm_with_wheelsim(slurm, tmp_path):
     config = {"campaign": "cancelled", "component": component_config}
     folder = make_workflow(tmp_path / "wf", config)
     component = folder / "results" / "cancelled" / "component"
-    command = slurm_command(archive_target(config), options=grouping_options())
+    # One CPU: the batch's 4 evaluations run one after the other, so it can be cancelled
+    # between two of them.
+    command = slurm_command(archive_target(config), options=("--set-threads", "evaluate_batch=1"))
 
-    # Cancel the running group job of the generation's 4 evaluations, then its retry (the
-    # profile allows one retry), so that Snakemake stops with the failure.
+    # Cancel the running batch job once one of its evaluations is done, then its retry
+    # (the profile allows one retry) as soon as it runs, so that Snakemake stops.
     process, log = start_campaign(slurm, folder, command)
-    cancelled, requests, older = [], [], 0
+    cancelled, requests, done_before = [], [], []
     deadline = time.monotonic() + 300
     while process.poll() is None:
         assert time.monotonic() < deadline, f"campaign neither failed nor finished\n{log.read_text()[-3000:]}"
-        groups = [
-            (int(job), state)
-            for job, state, comment, _ in slurm.active_jobs(folder)
-            if comment.startswith("rule_evaluations")
-        ]
-        running = [job for job, state in groups if state == "RUNNING" and job > older]
-        if running and len(cancelled) < 2:
-            # Members run one after the other: one CPU, the sum of 4 evaluations' runtimes.
+        running = [job for job in batch_jobs(slurm, folder) if job not in cancelled]
+        ready = len(cancelled) == 1 or (len(cancelled) == 0 and log_keys(component))
+        if running and ready:
             requests.append(slurm.request(str(running[0])))
-            time.sleep(3)  # mid-way through its evaluations
-            older = max(job for job, _ in groups)  # the retry will be newer than any of these
+            done_before.append(len(log_keys(component)))
             slurm.scancel(str(running[0]))
             cancelled.append(running[0])
         time.sleep(0.2)
     assert len(cancelled) == 2 and process.returncode != 0, log.read_text()[-3000:]
-    assert requests == [(1, "8:40:00")] * 2  # profiles/slurm: evaluate_design runtime 130 min
+    assert 1 <= done_before[0] < 4, done_before  # cancelled mid-way through its evaluations
+    # One CPU, 4 rounds of the timeout (120 min) + 10 min: component_batch_runtime.
+    assert requests == [(1, "8:10:00")] * 2
     slurm.wait_idle(folder)
 
     run_campaign(slurm, folder, command)
-    # One group job for the generation, each evaluation in it once.
-    groups = group_jobs(sorted(folder.glob("snakemake-*.log"))[-1])
-    assert len(groups) == 1 and len(groups[0]) == len(set(groups[0])) == 4, groups
+    records = [p.name for p in (component / "gen_000" / "evals").glob("*.json")]
+    assert records == ["batch_0.json"]  # the generation's 4 evaluations in one batch
     resumed = _archive(component)
     reference = tmp_path / "reference" / "component"
     run_campaign_local(reference, component_config)
