@@ -138,7 +138,8 @@ def _with_fake_solver(folder):
 FAILURES = {
     "evaluator": "wheelsim",
     "mesh": {"radial": 1, "circumferential": 8, "axial": 1},
-    "simulation": {"timeout": 1.0},
+    # Long enough for the stand-in solver to start on a busy machine, short for the hang.
+    "simulation": {"timeout": 5.0},
     # Seed 2 gives two good runs, one failed run and one timeout.
     "algorithm": {"population": 4, "evaluations": 4, "seed": 2},
 }
