@@ -6,6 +6,7 @@
   waits until its peer has started too, and gives up (exit 1, which the evaluator raises)
   when none comes, so the test cannot pass with the evaluations run one after the other.
   Its records equal those of the same batch run with one worker, in the same order.
+  The runs with the most simulated time (the obstacle drive) start first.
 - A batch stopped by an evaluation that raises (the solver cannot write its outputs) keeps
   what finished: run again, it runs only the missing evaluations (``evaluations.log``
   names every key once), with the records of an uninterrupted batch.
@@ -64,6 +65,21 @@ if sys.argv[1:] != ["--version"]:
     if runs >= 3:
         print("wheelsim: cannot write outputs", file=sys.stderr)
         sys.exit(1)
+sys.argv[0] = {fake!r}
+runpy.run_path({fake!r}, run_name="__main__")
+"""
+
+
+# A stand-in wheelsim that notes in STARTS, when it starts, whether its deck is the
+# obstacle drive (it has a step); otherwise fake_wheelsim.py.
+LOGGING_SOLVER = """#!{python}
+import os, runpy, sys
+if sys.argv[1:] != ["--version"]:
+    with open(sys.argv[1]) as deck:
+        kind = "obstacle" if "*OBSTACLE" in deck.read() else "maneuver"
+    fd = os.open({starts!r}, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+    os.write(fd, (kind + "\\n").encode())
+    os.close(fd)
 sys.argv[0] = {fake!r}
 runpy.run_path({fake!r}, run_name="__main__")
 """
@@ -142,6 +158,18 @@ def test_two_workers_run_two_solvers_at_once_with_the_records_of_one(tmp_path):
     assert all(r["status"] == "ok" and not r["cached"] for r in paired)
     assert _without_measured(paired) == _without_measured(alone)
     assert len(set(_journal_keys(_cache(tmp_path / "two")))) == 4
+
+
+def test_the_longest_runs_start_first(tmp_path):
+    """The obstacle drive (2.3 s simulated) before the manoeuvre (0.8 s), records in batch order."""
+    settings, population, mesh, mesh_info = _wheelsim_generation(tmp_path, population=3, evaluations_per_job=6)
+    starts = tmp_path / "starts.log"
+    solver = tmp_path / "logging-wheelsim"
+    solver.write_text(LOGGING_SOLVER.format(python=sys.executable, starts=str(starts), fake=str(FAKE)))
+    solver.chmod(0o755)
+    records = evaluate_batch(settings, population, 0, _cache(tmp_path), str(solver), mesh, mesh_info, workers=2)
+    assert [(r["index"], r["scenario"]) for r in records] == batch_members(settings, 0)
+    assert starts.read_text().split()[:3] == ["obstacle"] * 3
 
 
 def test_a_stopped_batch_runs_only_its_missing_evaluations_again(tmp_path):

@@ -11,8 +11,10 @@ maneuver, design 0 obstacle, design 1 maneuver, ...) and cut into *batches* of
 scenarios and 20 the thesis campaign's whole generation. A batch runs up to ``workers``
 evaluations at once (one solver process each) and returns its records in its own order,
 whatever order they finish in: the records, and so the archive, do not depend on the batch
-size or the number of workers. Each evaluation is cached on its own, so a batch that is
-killed runs only its missing evaluations again.
+size or the number of workers. With several workers the runs with the most simulated time
+start first (the obstacle drive before the manoeuvre), so that a batch does not end with
+one long run while the other workers idle. Each evaluation is cached on its own, so a
+batch that is killed runs only its missing evaluations again.
 
 Statuses: ``ok``; ``failed`` (wheelsim exit 2 or 3, or a crash signal, with the solver's
 one-line reason); ``timeout`` (the run exceeded the configured wall-clock limit and was
@@ -30,6 +32,7 @@ from concurrent.futures import FIRST_EXCEPTION, ThreadPoolExecutor, wait
 
 import numpy as np
 
+from .deck import scenario_motion
 from .evaluators import evaluator_for
 
 __all__ = ["evaluate_design", "evaluate_batch", "batch_members", "n_batches"]
@@ -126,14 +129,25 @@ def evaluate_batch(
 
     if workers == 1 or len(members) == 1:
         return [run(member) for member in members]
+    # Longest runs first (the scenario with the most simulated time), so that the batch
+    # does not end with one long run on one worker while the others have nothing left.
+    order = sorted(range(len(members)), key=lambda k: -_simulated_time(settings, members[k][1]))
     # Threads, not processes: each one waits on its own solver process (the GIL is free
     # meanwhile); the Python work per evaluation (deck text, reading the summary) is small.
     with ThreadPoolExecutor(max_workers=min(workers, len(members))) as pool:
-        futures = [pool.submit(run, member) for member in members]
-        done, _ = wait(futures, return_when=FIRST_EXCEPTION)
-        failed = [future for future in futures if future in done and future.exception() is not None]
+        futures = {k: pool.submit(run, members[k]) for k in order}
+        done, _ = wait(futures.values(), return_when=FIRST_EXCEPTION)
+        failed = [futures[k] for k in order if futures[k] in done and futures[k].exception() is not None]
         if failed:
-            for future in futures:
+            for future in futures.values():
                 future.cancel()
             raise failed[0].exception()
-    return [future.result() for future in futures]
+    return [futures[k].result() for k in range(len(members))]
+
+
+def _simulated_time(settings: dict, scenario: str) -> float:
+    """Simulated time of one run of ``scenario`` (s, settling and drive); 0 if not a drive."""
+    drive = settings["scenarios"].get(scenario)
+    if drive is None:
+        return 0.0
+    return settings["simulation"]["settle_time"] + scenario_motion(drive, settings["simulation"])["drive_time"]
