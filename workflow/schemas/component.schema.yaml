@@ -27,8 +27,8 @@ properties:
       generation, design by design (2 = one design's both scenarios with wheelsim). A job
       runs as many at once as it has threads (--cores locally, cpus_per_task on Slurm).
       It changes no result, only how many jobs, processes and Slurm jobs a generation
-      costs: 20 (a thesis generation in one job) makes the orchestration cost about 1 %
-      of the solver time on config/config.yaml (README, "Speed").
+      costs: on config/config.yaml 20 instead of 1 cut the CPU time of the orchestration
+      from 1.29 to 0.37 s per evaluation (README, "Speed").
     default: 20
   geometry:
     type: object
