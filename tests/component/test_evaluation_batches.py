@@ -169,7 +169,10 @@ def test_the_longest_runs_start_first(tmp_path):
     solver.chmod(0o755)
     records = evaluate_batch(settings, population, 0, _cache(tmp_path), str(solver), mesh, mesh_info, workers=2)
     assert [(r["index"], r["scenario"]) for r in records] == batch_members(settings, 0)
-    assert starts.read_text().split()[:3] == ["obstacle"] * 3
+    # A maneuver is taken only once two runs have finished, and each run notes its start
+    # before it finishes: the first two notes are obstacles (in batch order: maneuver first).
+    started = starts.read_text().split()
+    assert started[:2] == ["obstacle"] * 2 and sorted(started) == ["maneuver"] * 3 + ["obstacle"] * 3
 
 
 def test_a_stopped_batch_runs_only_its_missing_evaluations_again(tmp_path):
