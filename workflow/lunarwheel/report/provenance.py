@@ -48,7 +48,7 @@ STAGE_OF_RULE = {
     "write_campaign_settings": "component",
     "write_mesh": "component",
     "ask_population": "component",
-    "evaluate_design": "component",
+    "evaluate_batch": "component",
     "collect_objectives": "component",
     "tell_generation": "component",
     "write_progress": "component",

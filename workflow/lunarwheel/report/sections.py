@@ -480,7 +480,9 @@ def _evaluation_counts(campaign) -> str:
     records = []
     for path in sorted(folder.glob("gen_*/evals/*.json")):
         with open(path, encoding="utf-8") as stream:
-            records.append(json.load(stream))
+            loaded = json.load(stream)
+        # A batch job's file holds the list of its records.
+        records.extend(loaded if isinstance(loaded, list) else [loaded])
     journal = folder / "evaluations.log"
     real = journal.read_text(encoding="utf-8").splitlines() if journal.is_file() else []
     runs = [r for r in records if r.get("status") not in ("absent", "infeasible")]
