@@ -88,7 +88,9 @@ def generation_counts(folder) -> dict:
     records = []
     for path in sorted((folder / "evals").glob("*.json")):
         with open(path, encoding="utf-8") as stream:
-            records.append(json.load(stream))
+            loaded = json.load(stream)
+        # A batch job's file holds the list of its records.
+        records.extend(loaded if isinstance(loaded, list) else [loaded])
     runs = [r for r in records if r.get("status") not in ("absent", "infeasible")]
     return {
         "designs": len(status),
