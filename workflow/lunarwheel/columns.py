@@ -87,6 +87,8 @@ _EVALUATION = [
     ("solver_version", "text", "wheelsim --version of the runs"),
     ("libraries", "text", "Python library versions of the evaluation"),
     ("deck_hash_*", "text", "evaluation key of the scenario's run (deck text + solver version)"),
+    ("failure_*", "text", "the solver's failure of the scenario's run (summary.json: nan, jacobian, energy, ...)"),
+    ("failed_checks_*", "text", "the scenario's failed trust checks, comma separated (empty: all passed)"),
     ("g_compliance", "-", "constraint: largest eigenvalue sign test of the compliance matrix (feasible < 0)"),
     ("g_run", "-", "constraint: 1 when a run failed or timed out"),
     *_WHEEL_OBJECTIVES,
