@@ -119,3 +119,23 @@ def test_truncated_cached_result_is_discarded_and_run_again(tmp_path, reference)
     logs = [p.read_text() for p in (folder / "results" / "faults" / "logs" / "evaluate_design").rglob("*.log")]
     named = [text for text in logs if f"{damaged.relative_to(folder)}: truncated or corrupt" in text]
     assert len(named) == 1 and "the evaluation runs again" in named[0]
+
+
+def test_a_corrupt_asked_state_is_named_with_the_command_that_mends_it(tmp_path, reference):
+    """``asked.pkl`` of the generation in progress is not sealed (its tell has not run): a
+    truncated one stops the tell with one line naming it and the mend; following the line
+    ends with the uninterrupted archive."""
+    folder, component = _campaign(tmp_path, 2)
+    asked = component / "gen_002" / "asked.pkl"
+    done = run(folder, str((component / "gen_002" / "population.parquet").relative_to(folder)))
+    assert done.returncode == 0, done.stderr[-3000:]
+    asked.write_bytes(asked.read_bytes()[:40])
+
+    failed = run(folder, archive_target(CONFIG), quiet=False)
+    assert failed.returncode != 0
+    named = [line for line in failed.stderr.splitlines() if "not a readable driver state" in line]
+    assert named, failed.stderr[-3000:]
+    assert str(asked.relative_to(folder)) in named[0] and f"rm {asked.relative_to(folder)}" in named[0]
+
+    asked.unlink()
+    _resume(folder, component, reference)

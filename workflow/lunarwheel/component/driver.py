@@ -65,9 +65,21 @@ class _StateUnpickler(pickle.Unpickler):
 
 
 def load_state(path):
-    """Unpickle an ``asked.pkl`` or ``algorithm.pkl`` (also one written before the move)."""
+    """Unpickle an ``asked.pkl`` or ``algorithm.pkl`` (also one written before the move).
+
+    A truncated or corrupt file raises a ValueError naming it. Both files are functions of the
+    seeded campaign and its cached evaluations, so deleting one and running the same command
+    again rebuilds it (sealed ones are checked and rebuilt at start; ``asked.pkl`` is rewritten
+    by its ask step when missing).
+    """
     with open(path, "rb") as stream:
-        return _StateUnpickler(stream).load()
+        try:
+            return _StateUnpickler(stream).load()
+        except (pickle.UnpicklingError, EOFError, AttributeError, ImportError, IndexError, TypeError) as exc:
+            raise ValueError(
+                f"{path}: not a readable driver state ({type(exc).__name__}: {exc}); it is rebuilt "
+                f"from the seed and the cached evaluations: rm {path} and run the same command again"
+            ) from None
 
 
 # The termination lives in the rules (a fixed number of generations), not in pymoo: a
