@@ -116,7 +116,7 @@ def test_truncated_cached_result_is_discarded_and_run_again(tmp_path, reference)
     _resume(folder, component, reference, every_key_logged=False)
     assert journal_keys(component) == [f"key={damaged.parent.name}"], "only the damaged one runs again"
     assert json.loads(damaged.read_text())["key"] == damaged.parent.name
-    logs = [p.read_text() for p in (folder / "results" / "faults" / "logs" / "evaluate_design").rglob("*.log")]
+    logs = [p.read_text() for p in (folder / "results" / "faults" / "logs" / "evaluate_batch").rglob("*.log")]
     named = [text for text in logs if f"{damaged.relative_to(folder)}: truncated or corrupt" in text]
     assert len(named) == 1 and "the evaluation runs again" in named[0]
 

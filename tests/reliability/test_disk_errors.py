@@ -40,7 +40,7 @@ def test_full_disk_is_named_and_the_campaign_resumes(tmp_path):
     try:
         full = run(folder, archive_target(CONFIG), quiet=False)
         assert full.returncode == 1
-        logs = list((folder / "results" / "diskfull" / "logs" / "evaluate_design").rglob("*.log"))
+        logs = list((folder / "results" / "diskfull" / "logs" / "evaluate_batch").rglob("*.log"))
         named = [p.read_text() for p in logs if "No space left on device" in p.read_text()]
         assert named, "no job log names the cause"
         assert all("results/diskfull/component/evals/" in text for text in named), named[0]

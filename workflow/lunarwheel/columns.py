@@ -20,7 +20,16 @@ import json
 
 from .atomic_io import write_bytes_atomic
 
-__all__ = ["CATALOG", "METRIC_UNITS", "column_info", "undescribed", "schema_with_units", "write_table", "read_units"]
+__all__ = [
+    "CATALOG",
+    "METRIC_UNITS",
+    "column_info",
+    "undescribed",
+    "schema_with_units",
+    "table_bytes",
+    "write_table",
+    "read_units",
+]
 
 # --- families of columns shared by several tables ----------------------------------------
 
@@ -257,11 +266,12 @@ def schema_with_units(arrow_table, table: str):
     return arrow_table.cast(pa.schema(fields, metadata=metadata))
 
 
-def write_table(path, frame, table: str):
-    """Write a DataFrame as Parquet with the units of ``table`` in its schema, atomically.
+def table_bytes(frame, table: str) -> bytes:
+    """The Parquet bytes of a DataFrame with the units of ``table`` in its schema.
 
     Columns the catalog does not describe are written without units (the tests hold the
-    catalog complete for every table the workflow writes); deterministic bytes, no index.
+    catalog complete for every table the workflow writes); deterministic bytes, no index, so
+    a recomputed table can be compared with a sealed hash.
     """
     import pyarrow as pa
     import pyarrow.parquet as pq
@@ -269,7 +279,12 @@ def write_table(path, frame, table: str):
     arrow_table = schema_with_units(pa.Table.from_pandas(frame, preserve_index=False), table)
     buffer = io.BytesIO()
     pq.write_table(arrow_table, buffer)
-    return write_bytes_atomic(path, buffer.getvalue())
+    return buffer.getvalue()
+
+
+def write_table(path, frame, table: str):
+    """Write :func:`table_bytes` of ``frame`` to ``path`` atomically."""
+    return write_bytes_atomic(path, table_bytes(frame, table))
 
 
 def read_units(path) -> dict[str, tuple[str, str]]:

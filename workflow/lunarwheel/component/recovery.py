@@ -42,7 +42,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from ..atomic_io import parquet_bytes, pickle_bytes, write_bytes_atomic
+from ..atomic_io import pickle_bytes, write_bytes_atomic
+from ..columns import table_bytes
 from .cache import EvaluationCache
 from .driver import ask_population, tell_objectives
 from .evaluators import evaluator_for
@@ -145,22 +146,28 @@ def _check_population(gdir: Path, generation: int, settings: dict, previous: Pat
     if not path.exists():
         return
     frame, _ = _ask_again(gdir, generation, settings, previous)
-    if path.read_bytes() != parquet_bytes(frame):
+    if path.read_bytes() != table_bytes(frame, "component/population"):
         raise _CannotMend(f"{path}: not the designs generation {generation - 1} asks")
 
 
 def _read_records(gdir: Path, settings: dict, population: pd.DataFrame) -> list[dict]:
+    """The generation's evaluation records, from its batch files (``batch_<b>.json``, a list
+    each) or single-evaluation files (``<index>_<scenario>.json``), in design order."""
     evaluator = evaluator_for(settings)
+    found = {}
+    for path in sorted((gdir / "evals").glob("*.json")):
+        try:
+            loaded = json.loads(path.read_text(encoding="utf-8"))
+        except (ValueError, UnicodeDecodeError) as exc:
+            raise _CannotMend(f"{path}: truncated or corrupt ({exc})") from None
+        for record in loaded if isinstance(loaded, list) else [loaded]:
+            found[(record.get("index"), record.get("scenario"))] = (path, record)
     records = []
     for index in range(settings["algorithm"]["population"]):
         for scenario in evaluator.scenarios:
-            path = gdir / "evals" / f"{index}_{scenario}.json"
-            try:
-                record = json.loads(path.read_text(encoding="utf-8"))
-            except FileNotFoundError:
-                raise _CannotMend(f"{path}: missing") from None
-            except (ValueError, UnicodeDecodeError) as exc:
-                raise _CannotMend(f"{path}: truncated or corrupt ({exc})") from None
+            if (index, scenario) not in found:
+                raise _CannotMend(f"{gdir / 'evals'}: no record of design {index}, scenario {scenario}")
+            path, record = found[(index, scenario)]
             if record.get("status") == "absent":
                 continue
             if index >= len(population) or record.get("design_id") != population["design_id"].iloc[index]:
@@ -188,10 +195,14 @@ def _rebuild(gdir: Path, generation: int, settings: dict, state, previous: Path 
     # Through a pickle, as between the ask and the tell jobs: pymoo's state pickles to the
     # same bytes only after the same round trip.
     asked = pickle.loads(pickle_bytes(asked))
-    _restore(gdir / "population.parquet", parquet_bytes(frame), state, "population_sha256", report)
+    _restore(
+        gdir / "population.parquet", table_bytes(frame, "component/population"), state, "population_sha256", report
+    )
     population = pd.read_parquet(gdir / "population.parquet")
     objectives = generation_objectives(settings, population, _read_records(gdir, settings, population))
-    _restore(gdir / "objectives.parquet", parquet_bytes(objectives), state, "objectives_sha256", report)
+    _restore(
+        gdir / "objectives.parquet", table_bytes(objectives, "component/objectives"), state, "objectives_sha256", report
+    )
     algorithm = tell_objectives(asked, pd.read_parquet(gdir / "objectives.parquet"), settings)
     _restore(gdir / "algorithm.pkl", pickle_bytes(algorithm), state, "algorithm_sha256", report)
     state_path = gdir / "state.json"
