@@ -8,13 +8,15 @@ REPORT_CONFIG = json.dumps(config, sort_keys=True)
 
 def report_stage_outputs(config):
     """Every stage's deliverables: the page and the provenance record come after them.
-    The verification stage's outputs are included when the workflow has that stage."""
-    verify = globals().get("verify_final_outputs")
+
+    Not the verification stage's: each verified wheel is two strut-by-strut runs of minutes
+    (verify_helpers.smk), so it runs only when its outputs are asked for by name. The page
+    shows its section from verify/errors.parquet when that file exists ("not run"
+    otherwise); `lunarwheel report results/<campaign>` rebuilds the page after it."""
     return [
         *system_final_outputs(config),
         *component_final_outputs(config),
         *cells_final_outputs(config),
-        *(verify(config) if verify else []),
     ]
 
 
