@@ -38,6 +38,16 @@ __all__ = [
 _TEMPORARY = re.compile(r"^\..+\.[a-z0-9_]{8}\.tmp$")
 
 
+def _current_umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+# Read once at import: os.umask can only be read by setting it, which is not thread-safe.
+_UMASK = _current_umask()
+
+
 def write_bytes_atomic(path, data: bytes) -> Path:
     """Write ``data`` to ``path`` through a temporary file and a rename; return the path.
 
@@ -53,6 +63,9 @@ def write_bytes_atomic(path, data: bytes) -> Path:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
         with os.fdopen(fd, "wb") as stream:
+            # mkstemp makes the file private (0600); a result gets the permissions any new
+            # file of this user would (umask), so colleagues and cluster jobs can read it.
+            os.fchmod(stream.fileno(), 0o666 & ~_UMASK)
             stream.write(data)
             stream.flush()
             os.fsync(stream.fileno())
