@@ -28,7 +28,14 @@ import math
 
 from .design_space import layer_materials
 
-__all__ = ["solver_material_constants", "scenario_motion", "obstacle_position", "deck_text"]
+__all__ = [
+    "solver_material_constants",
+    "scenario_motion",
+    "obstacle_position",
+    "contact_factor",
+    "drive_cards",
+    "deck_text",
+]
 
 
 def _num(value) -> str:
@@ -78,6 +85,49 @@ def contact_factor(simulation: dict, scenario: dict) -> float:
     return simulation["contact_factor"] * (2.0 if scenario["obstacle_height"] > 0.0 else 1.0)
 
 
+def drive_cards(
+    scenario: dict, simulation: dict, geometry: dict, strain_interval: float | None = None, frames: int = 0
+) -> list[str]:
+    """The cards after the wheel's materials: hub, ground, step, contact, control, output.
+
+    Every deck of a scenario ends with these, the homogeneous evaluation's and the lattice
+    wheel's alike (:mod:`lunarwheel.verification.deck`), so two wheels in one scenario differ
+    only in what fills the annulus. ``geometry`` needs ``D_w`` and ``ground_gap``.
+    """
+    motion = scenario_motion(scenario, simulation)
+    total = simulation["settle_time"] + motion["drive_time"]
+    lines = [
+        f"*HUB, NSET=HUB, MASS={_num(simulation['hub_mass'])}, LOAD={_num(scenario['load'])}, "
+        f"OMEGA={_num(motion['omega'])}, VX={_num(motion['vx'])}, VY={_num(motion['vy'])}, "
+        f"RAMP={_num(motion['ramp'])}",
+        f"*GROUND, Z=0.0, MU={_num(scenario['mu'])}",
+    ]
+    if scenario["obstacle_height"] > 0.0:
+        x0 = obstacle_position(geometry, scenario["obstacle_height"], scenario["obstacle_clearance"])
+        lines.append(
+            f"*OBSTACLE, X={_num(x0)}, HEIGHT={_num(scenario['obstacle_height'])}, "
+            f"RADIUS={_num(scenario['obstacle_edge_radius'])}"
+        )
+    lines.append("*CONTACT, NSET=TREAD")
+    control = (
+        f"*CONTROL, SETTLE_TIME={_num(simulation['settle_time'])}, DRIVE_TIME={_num(motion['drive_time'])}, "
+        f"DAMPING={_num(simulation['settle_damping'])}, DRIVE_DAMPING={_num(simulation['drive_damping'])}, "
+        f"GRAVITY={_num(simulation['gravity'])}, ENERGY_TOL={_num(simulation['energy_tol'])}, "
+        f"MAX_STEPS={int(simulation['max_steps'])}, "
+        f"CONTACT_FACTOR={_num(contact_factor(simulation, scenario))}"
+    )
+    if simulation["dt"] > 0.0:
+        control += f", DT={_num(simulation['dt'])}"
+    lines.append(control)
+    output = f"*OUTPUT, HISTORY_DT={_num(total / simulation['history_points'])}"
+    if strain_interval is not None:
+        output += f", STRAINS=YES, STRAIN_DT={_num(strain_interval)}"
+    if frames > 0:
+        output += f", FRAMES={int(frames)}"
+    lines.append(output)
+    return lines
+
+
 def deck_text(
     settings: dict,
     physical: dict,
@@ -109,8 +159,6 @@ def deck_text(
     scenario = settings["scenarios"][scenario_name]
     simulation = settings["simulation"]
     geometry = mesh_info["geometry"]
-    motion = scenario_motion(scenario, simulation)
-    total = simulation["settle_time"] + motion["drive_time"]
     lines = [
         f"** lunarwheel component evaluation, scenario {scenario_name}",
         f"** mesh sha256 {mesh_info['sha256']}",
@@ -131,33 +179,5 @@ def deck_text(
             f"{_num(band['E'])}, {_num(band['nu'])}, {_num(band['density'])}",
             f"*SHELL SECTION, ELSET=BAND, MATERIAL=BAND, THICKNESS={_num(band['thickness'])}",
         ]
-    lines.append(
-        f"*HUB, NSET=HUB, MASS={_num(simulation['hub_mass'])}, LOAD={_num(scenario['load'])}, "
-        f"OMEGA={_num(motion['omega'])}, VX={_num(motion['vx'])}, VY={_num(motion['vy'])}, "
-        f"RAMP={_num(motion['ramp'])}"
-    )
-    lines.append(f"*GROUND, Z=0.0, MU={_num(scenario['mu'])}")
-    if scenario["obstacle_height"] > 0.0:
-        x0 = obstacle_position(geometry, scenario["obstacle_height"], scenario["obstacle_clearance"])
-        lines.append(
-            f"*OBSTACLE, X={_num(x0)}, HEIGHT={_num(scenario['obstacle_height'])}, "
-            f"RADIUS={_num(scenario['obstacle_edge_radius'])}"
-        )
-    lines.append("*CONTACT, NSET=TREAD")
-    control = (
-        f"*CONTROL, SETTLE_TIME={_num(simulation['settle_time'])}, DRIVE_TIME={_num(motion['drive_time'])}, "
-        f"DAMPING={_num(simulation['settle_damping'])}, DRIVE_DAMPING={_num(simulation['drive_damping'])}, "
-        f"GRAVITY={_num(simulation['gravity'])}, ENERGY_TOL={_num(simulation['energy_tol'])}, "
-        f"MAX_STEPS={int(simulation['max_steps'])}, "
-        f"CONTACT_FACTOR={_num(contact_factor(simulation, scenario))}"
-    )
-    if simulation["dt"] > 0.0:
-        control += f", DT={_num(simulation['dt'])}"
-    lines.append(control)
-    output = f"*OUTPUT, HISTORY_DT={_num(total / simulation['history_points'])}"
-    if strain_interval is not None:
-        output += f", STRAINS=YES, STRAIN_DT={_num(strain_interval)}"
-    if frames > 0:
-        output += f", FRAMES={int(frames)}"
-    lines.append(output)
+    lines += drive_cards(scenario, simulation, geometry, strain_interval, frames)
     return "\n".join(lines) + "\n"

@@ -12,7 +12,7 @@ The strut ends on the tread are tied to the band's shells (``*TIE``).
 
 from __future__ import annotations
 
-from ..component.deck import contact_factor, obstacle_position, scenario_motion
+from ..component.deck import drive_cards
 
 __all__ = ["tread_shell", "lattice_deck_text"]
 
@@ -70,8 +70,6 @@ def lattice_deck_text(
     scenario = component_settings["scenarios"][scenario_name]
     simulation = component_settings["simulation"]
     geometry = {"D_w": wheel.geometry["D_w"], "ground_gap": wheel.geometry["ground_gap"]}
-    motion = scenario_motion(scenario, simulation)
-    total = simulation["settle_time"] + motion["drive_time"]
     lines = [
         f"** lunarwheel lattice wheel ({wheel.arrangement}), scenario {scenario_name}",
         f"** mesh sha256 {mesh_sha256}",
@@ -89,31 +87,5 @@ def lattice_deck_text(
     ]
     if len(wheel.mesh.point_sets["STRUT_TREAD"]):
         lines.append("*TIE, NSET=STRUT_TREAD, ELSET=BAND")
-    lines.append(
-        f"*HUB, NSET=HUB, MASS={_num(simulation['hub_mass'])}, LOAD={_num(scenario['load'])}, "
-        f"OMEGA={_num(motion['omega'])}, VX={_num(motion['vx'])}, VY={_num(motion['vy'])}, "
-        f"RAMP={_num(motion['ramp'])}"
-    )
-    lines.append(f"*GROUND, Z=0.0, MU={_num(scenario['mu'])}")
-    if scenario["obstacle_height"] > 0.0:
-        x0 = obstacle_position(geometry, scenario["obstacle_height"], scenario["obstacle_clearance"])
-        lines.append(
-            f"*OBSTACLE, X={_num(x0)}, HEIGHT={_num(scenario['obstacle_height'])}, "
-            f"RADIUS={_num(scenario['obstacle_edge_radius'])}"
-        )
-    lines.append("*CONTACT, NSET=TREAD")
-    control = (
-        f"*CONTROL, SETTLE_TIME={_num(simulation['settle_time'])}, DRIVE_TIME={_num(motion['drive_time'])}, "
-        f"DAMPING={_num(simulation['settle_damping'])}, DRIVE_DAMPING={_num(simulation['drive_damping'])}, "
-        f"GRAVITY={_num(simulation['gravity'])}, ENERGY_TOL={_num(simulation['energy_tol'])}, "
-        f"MAX_STEPS={int(simulation['max_steps'])}, "
-        f"CONTACT_FACTOR={_num(contact_factor(simulation, scenario))}"
-    )
-    if simulation["dt"] > 0.0:
-        control += f", DT={_num(simulation['dt'])}"
-    lines.append(control)
-    output = f"*OUTPUT, HISTORY_DT={_num(total / simulation['history_points'])}"
-    if frames > 0:
-        output += f", FRAMES={int(frames)}"
-    lines.append(output)
+    lines += drive_cards(scenario, simulation, geometry, frames=frames)
     return "\n".join(lines) + "\n"
