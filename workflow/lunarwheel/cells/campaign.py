@@ -24,7 +24,7 @@ from lunarwheel.cells.optimise import Bounds, fit_cell, relative_errors
 from lunarwheel.cells.strain_states import extreme_states, history_sources, representative_states
 from lunarwheel.cells.tradeoffs_thesis import thesis_tradeoffs
 
-__all__ = ["load_targets", "cell_size_max", "strain_sets", "run_cells", "write_parquet", "PARAM_COLUMNS"]
+__all__ = ["load_targets", "cell_size_max", "strain_sets", "run_cells", "PARAM_COLUMNS"]
 
 log = logging.getLogger(__name__)
 
@@ -275,12 +275,3 @@ def _log_row(out):
         out["buckling_utilisation"],
         out["critical_strut"],
     )
-
-
-def write_parquet(table, path):
-    """Write a table to ``path`` through a temporary name and a rename."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    table.to_parquet(tmp, index=False)
-    tmp.replace(path)
