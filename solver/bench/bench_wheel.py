@@ -1,12 +1,17 @@
 """Benchmark wheelsim on the thesis-size homogeneous wheel through both drive scenarios.
 
-Wheel: D_w 0.61, b_w 0.254, D_h 0.3 m (thesis Table 6-1), structured hexahedral core
-(Table 6-4 solution MT, orthotropic; 1,720 hexahedra) with a 1 mm 304-steel tread band of
-1,548 shells tied to its outer surface (wheel_model.THESIS_MESH, as in thesis section 6.1); scenarios of Table 6-1 (maneuver: W 490.5 N, omega 0.29 rad/s, v 0.3 m/s
-along y, mu 0.3; obstacle: v 0.1 m/s along x over a step). Each scenario runs N times on one
-core; printed per scenario: median wall time, steps, element updates per second and
-microseconds per element per step (from summary.json's steps, n_elements and wall_time_s),
-the solver's per-phase profile, and the figures the quasi-static check compares.
+The decks are the thesis campaign's own (config/thesis.yaml through
+``lunarwheel.component.mesh.write_wheel_mesh`` and ``lunarwheel.component.deck.deck_text``,
+as ``wheel_model.campaign_decks`` writes them): D_w 0.61, b_w 0.254, D_h 0.3 m (thesis
+Table 6-1), a structured hexahedral core (Table 6-4 solution MT on the campaign's
+cylindrical axes; 2 x 86 x 10 = 1,720 hexahedra) with a 1 mm 304-steel tread band of
+86 x 18 = 1,548 shells tied to its outer surface (as in thesis section 6.1); scenarios of
+Table 6-1 (maneuver: W 490.5 N, omega 0.29 rad/s, v 0.3 m/s along y, mu 0.3; obstacle: v
+0.1 m/s along x over a 30 mm step) under each scenario's quasi-static policy
+(``component.quasi_static``). Each scenario runs N times on one core; printed per
+scenario: median wall time, steps, element updates per second and microseconds per
+element per step (from summary.json's steps, n_elements and wall_time_s), the solver's
+per-phase profile, and the figures the quasi-static check compares.
 
 Usage::
 
@@ -28,12 +33,11 @@ import sys
 import tempfile
 from pathlib import Path
 
-import meshio
-
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "tests" / "solver"))
+sys.path.insert(0, str(REPO / "workflow"))
 
-from wheel_model import POLICY, THESIS_MESH, scenario_deck, wheel_mesh  # noqa: E402  (test-side mesh generator)
+from wheel_model import THESIS_MESH, campaign_decks, thesis_settings  # noqa: E402  (the campaign's decks)
 
 TARGET_WALL_S = 10.0
 TARGET_US_PER_ELEMENT_STEP = 1.0
@@ -54,12 +58,12 @@ def parse_args(argv=None):
         default=THESIS_MESH["band_axial"],
         help="band divisions across the width, tied to the core; 0: the band shares the core's nodes",
     )
-    # unset: each scenario's policy, whose quasi-static validity tests/solver/test_quasi_static.py
-    # checks; set: the same value for both scenarios
+    # unset: each scenario's policy (component.quasi_static of config/thesis.yaml), whose
+    # quasi-static validity tests/solver/test_quasi_static.py checks; set: the same value for both
     parser.add_argument("--dt", type=float, help="mass-scaling target step (s)")
     parser.add_argument("--compression", type=float, help="drive-time compression factor")
     parser.add_argument("--settle-time", type=float, help="settling time (s)")
-    parser.add_argument("--ramp", type=float, dest="real_ramp", help="uncompressed hub ramp (s)")
+    parser.add_argument("--ramp", type=float, help="uncompressed hub ramp (s)")
     parser.add_argument("--drive-damping", type=float, help="damping relative to the hub while driving (1/s)")
     parser.add_argument("--maneuver-time", type=float, help="uncompressed maneuver drive time (s)")
     parser.add_argument("--obstacle-time", type=float, help="uncompressed obstacle drive time (s)")
@@ -74,17 +78,23 @@ def parse_args(argv=None):
     return parser.parse_args(argv)
 
 
-def scenario_policy(args, scenario):
-    """The scenario's quasi-static policy with the options given on the command line."""
-    given = {
-        "dt": args.dt,
-        "compression": args.compression,
-        "settle_time": args.settle_time,
-        "real_ramp": args.real_ramp,
-        "drive_damping": args.drive_damping,
-        "real_drive_time": getattr(args, f"{scenario}_time"),
-    }
-    return {**POLICY[scenario], **{k: v for k, v in given.items() if v is not None}}
+def bench_settings(args):
+    """config/thesis.yaml's component settings with the options given on the command line."""
+    changes = {}
+    for scenario in ("maneuver", "obstacle"):
+        given = {
+            "dt": args.dt,
+            "compression": args.compression,
+            "settle_time": args.settle_time,
+            "ramp": args.ramp,
+            "drive_damping": args.drive_damping,
+            "drive_time": getattr(args, f"{scenario}_time"),
+        }
+        changes[scenario] = {k: v for k, v in given.items() if v is not None}
+    mesh = {"radial": args.n_radial, "circumferential": args.n_circ, "axial": args.n_axial}
+    settings = thesis_settings(changes, mesh=mesh)
+    settings["tread_band"]["tied_axial"] = args.band_axial if args.band_axial > 0 else None
+    return thesis_settings(changes, mesh=mesh, tread_band=settings["tread_band"])
 
 
 def run_once(binary, deck, outdir):
@@ -109,30 +119,27 @@ def main(argv=None):
     binary = workdir / "wheelsim"
     shutil.copy2(args.binary, binary)
     version = subprocess.run([str(binary), "--version"], capture_output=True, text=True).stdout.strip()
-    tied = args.band_axial > 0
-    wheel = wheel_mesh(
-        n_radial=args.n_radial, n_circ=args.n_circ, n_axial=args.n_axial, band_axial=args.band_axial if tied else None
+    settings = bench_settings(args)
+    decks = campaign_decks(workdir, settings)
+    with open(workdir / "mesh.json", encoding="utf-8") as stream:
+        info = json.load(stream)
+    print(
+        f"{version}; wheel {info['n_hexahedra']} hexahedra + {info['n_shells']} shells (config/thesis.yaml); "
+        f"{args.repeat} runs per scenario"
     )
-    meshio.write(workdir / "wheel.inp", wheel.mesh, file_format="abaqus")
-    print(f"{version}; wheel {wheel.n_hex} hexahedra + {wheel.n_shell} shells; {args.repeat} runs per scenario")
     results = {}
     for scenario in ("maneuver", "obstacle"):
-        policy = scenario_policy(args, scenario)
+        policy = settings["quasi_static"][scenario]
         print(
             f"{scenario:9s} DT {policy['dt']:g} s, compression {policy['compression']:g}, settle "
-            f"{policy['settle_time']:g} s, ramp {policy['real_ramp']:g} s, drive {policy['real_drive_time']:g} s "
-            f"(real, measured from {policy['real_ramp'] + policy['real_startup']:g} s), "
+            f"{policy['settle_time']:g} s, ramp {policy['ramp']:g} s, drive {policy['drive_time']:g} s "
+            f"(real, measured from {policy['ramp'] + policy['startup']:g} s), "
             f"drive damping {policy['drive_damping']:g} 1/s"
         )
-        deck = workdir / f"{scenario}.deck"
-        deck.write_text(
-            scenario_deck(
-                scenario,
-                **policy,
-                tied_band=tied,
-                extra_control=f", MASS_SCALING={args.mass_scaling}" if args.mass_scaling else "",
-            )
-        )
+        deck = decks[scenario]
+        if args.mass_scaling:
+            text = deck.read_text().replace("*CONTROL, ", f"*CONTROL, MASS_SCALING={args.mass_scaling}, ", 1)
+            deck.write_text(text)
         walls, summaries = [], []
         for k in range(args.repeat):
             summary, log = run_once(binary, deck, workdir / f"{scenario}_{k}")
@@ -201,8 +208,8 @@ def main(argv=None):
             json.dumps(
                 dict(
                     version=version,
-                    n_hex=wheel.n_hex,
-                    n_shell=wheel.n_shell,
+                    n_hex=info["n_hexahedra"],
+                    n_shell=info["n_shells"],
                     args={k: str(v) for k, v in vars(args).items()},
                     results=results,
                 ),

@@ -34,8 +34,9 @@ pytestmark = pytest.mark.skipif(not SOLVER.exists(), reason="wheelsim not built 
 # The component section the embedded default campaign uses when config/config.yaml has none.
 DEFAULT_COMPONENT = {
     "evaluator": "wheelsim",
-    "mesh": {"radial": 3, "circumferential": 32, "axial": 3},
+    "mesh": {"radial": 2, "circumferential": 96, "axial": 4},
     "tread_band": {"enabled": False},
+    "quasi_static": {"maneuver": {"dt": 0.0, "settle_time": 0.2}, "obstacle": {"dt": 0.0, "settle_time": 0.2}},
     "algorithm": {"population": 10, "evaluations": 40, "seed": 1},
 }
 

@@ -76,3 +76,36 @@ def test_inp_round_trip_through_meshio():
     np.testing.assert_allclose(back.points, mesh.points, rtol=0, atol=1e-15)
     assert back.cells[0].data.tolist() == mesh.cells[0].data.tolist()
     assert sorted(back.point_sets["HUB"].tolist()) == sorted(mesh.point_sets["HUB"].tolist())
+
+
+def test_tied_band_has_its_own_nodes_on_the_core_surface():
+    """The thesis wheel: a 2 x 86 x 10 core and a band of 86 x 18 shells on nodes of its
+    own, all on the core's outer radius at the core's angles (so each lies on one of the
+    core's outer faces, which the deck's *TIE binds it to), outward normals, and the band's
+    nodes as the contact set TREAD."""
+    mesh = build_wheel_mesh(GEOMETRY, 2, 86, 10, 1, band=True, band_axial=18)
+    hexes, quads = mesh.cells[0].data, mesh.cells[1].data
+    assert (len(hexes), len(quads)) == (1720, 1548)
+    band = mesh.point_sets["BAND_NODES"]
+    assert len(band) == 86 * 19 and np.array_equal(mesh.point_sets["TREAD"], band)
+    assert not np.isin(band, hexes).any() and np.isin(quads, band).all()
+    radius = np.hypot(mesh.points[band, 0], mesh.points[band, 2] - 0.3055)
+    np.testing.assert_allclose(radius, 0.305, rtol=1e-14)
+    # the band's angles are the core's outer nodes' angles: every band node lies on a
+    # straight edge between two core nodes of the same angle, i.e. on a core face
+    core_outer = np.setdiff1d(np.unique(hexes), mesh.point_sets["HUB"])
+    core_outer = core_outer[np.isclose(np.hypot(mesh.points[core_outer, 0], mesh.points[core_outer, 2] - 0.3055), 0.305)]
+    angle = lambda idx: np.round(np.arctan2(mesh.points[idx, 0], 0.3055 - mesh.points[idx, 2]), 12)  # noqa: E731
+    assert set(angle(band)) == set(angle(core_outer))
+    assert set(np.round(mesh.points[band, 1], 12)) == set(np.round(np.linspace(-0.127, 0.127, 19), 12))
+    assert len(mesh.cell_sets["CORE"][0]) == len(hexes) and len(mesh.cell_sets["BAND"][1]) == len(quads)
+    p = mesh.points[quads]
+    normal = np.cross(p[:, 1] - p[:, 0], p[:, 3] - p[:, 0])
+    outward = p.mean(axis=1) - np.array([0.0, 0.0, 0.3055])
+    outward[:, 1] = 0.0
+    assert (np.einsum("ij,ij->i", normal, outward) > 0).all()
+    # the band's area is the polygonal cylinder's: b_w x n x chord
+    area = 0.5 * np.linalg.norm(np.cross(p[:, 2] - p[:, 0], p[:, 3] - p[:, 1]), axis=1).sum()
+    assert area == pytest.approx(0.254 * 86 * 2 * 0.305 * np.sin(np.pi / 86), rel=1e-12)
+    with pytest.raises(ValueError, match="tied band"):
+        build_wheel_mesh(GEOMETRY, 2, 86, 10, 1, band=False, band_axial=18)

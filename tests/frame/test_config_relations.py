@@ -57,12 +57,13 @@ def test_partial_scenario_blocks_keep_their_own_defaults():
         {"scenarios": {"obstacle": {"load": 300.0, "vx": 0.1}, "maneuver": {"load": 300.0, "omega": 0.2}}}
     )
     obstacle, maneuver = settings["scenarios"]["obstacle"], settings["scenarios"]["maneuver"]
-    assert obstacle["load"] == 300.0 and obstacle["obstacle_height"] == 0.03 and obstacle["drive_distance"] == 0.2
+    assert obstacle["load"] == 300.0 and obstacle["obstacle_height"] == 0.03 and obstacle["obstacle_clearance"] == 0.0291
     assert maneuver["vy"] == 0.3 and maneuver["omega"] == 0.2 and maneuver["obstacle_height"] == 0.0
     physical = to_physical(np.full(10, 0.5), settings["design_space"], 1)
     info = {"geometry": dict(settings["geometry"]), "sha256": "0" * 64}
     assert "*OBSTACLE, X=" in deck_text(settings, physical, "obstacle", "mesh.inp", info)
-    assert "VY=0.3" in deck_text(settings, physical, "maneuver", "mesh.inp", info)
+    k = settings["quasi_static"]["maneuver"]["compression"]
+    assert f"VY={0.3 * k!r}" in deck_text(settings, physical, "maneuver", "mesh.inp", info)
 
 
 def _object_defaults(schema, path=()):
@@ -83,7 +84,12 @@ NAMED_DEFAULTS = [
 
 
 def test_the_schemas_have_named_defaults_to_check():
-    assert {path for _, path, _ in NAMED_DEFAULTS} >= {("scenarios", "maneuver"), ("scenarios", "obstacle")}
+    assert {path for _, path, _ in NAMED_DEFAULTS} >= {
+        ("scenarios", "maneuver"),
+        ("scenarios", "obstacle"),
+        ("quasi_static", "maneuver"),
+        ("quasi_static", "obstacle"),
+    }
 
 
 @pytest.mark.parametrize(("stage", "path", "default"), NAMED_DEFAULTS, ids=[".".join(p) for _, p, _ in NAMED_DEFAULTS])
@@ -121,9 +127,14 @@ def test_every_object_default_is_inherited_by_a_partial_block(stage, path, defau
         ),
         ({"component": {"scenarios": {"maneuver": {"vy": 0.0}}}}, "component.scenarios.maneuver.vx", ".vy"),
         (
-            {"component": {"scenarios": {"obstacle": {"vx": 1e-9}}}},
-            "component.scenarios.obstacle.vx",
-            "time_compression",
+            {"component": {"quasi_static": {"maneuver": {"startup": 0.4}}}},
+            "component.quasi_static.maneuver.startup",
+            "component.quasi_static.maneuver.drive_time",
+        ),
+        (
+            {"component": {"tread_band": {"tied_axial": 18}}},
+            "component.tread_band.tied_axial",
+            "component.tread_band.enabled",
         ),
         (
             {"component": {"scenarios": {"obstacle": {"obstacle_height": 0.004}}}},
@@ -135,8 +146,12 @@ def test_every_object_default_is_inherited_by_a_partial_block(stage, path, defau
             "component.scenarios.obstacle.obstacle_height",
             "component.geometry.D_w",
         ),
-        ({"component": {"simulation": {"dt": 1.0e-8}}}, "component.simulation.dt", "component.simulation.max_steps"),
-        ({"component": {"simulation": {"dt": 1.0}}}, "component.simulation.dt", "MAX_ADDED_MASS"),
+        (
+            {"component": {"quasi_static": {"obstacle": {"dt": 1.0e-8}}}},
+            "component.quasi_static.obstacle.dt",
+            "component.simulation.max_steps",
+        ),
+        ({"component": {"quasi_static": {"maneuver": {"dt": 1.0}}}}, "component.quasi_static.maneuver.dt", "MAX_ADDED_MASS"),
         (
             {"system": {"prospecting": {"slopes_deg": [5.0]}}},
             "system.prospecting.slope_fractions",
@@ -160,10 +175,39 @@ def test_relations_are_refused_naming_the_keys(config, named, also):
 
 
 def test_shipped_mass_scaling_passes_the_bound():
-    for name in ("thesis.yaml", "graded.yaml"):
+    for name in ("config.yaml", "thesis.yaml", "graded.yaml"):
         settings = component_settings(yaml.safe_load((ROOT / "config" / name).read_text())["component"])
-        assert settings["simulation"]["dt"] == 7.0e-5
-        assert hub_ring_added_mass_ratio(settings) == 0.0  # the step is far below the ring's own
+        for policy in settings["quasi_static"].values():
+            assert policy["dt"] > 0.0
+            assert hub_ring_added_mass_ratio(settings, policy["dt"]) == 0.0  # far below the ring's own step
+
+
+@pytest.mark.parametrize(
+    ("old", "new"),
+    [
+        ({"simulation": {"dt": 7.0e-5}}, "component.quasi_static.maneuver.dt and component.quasi_static.obstacle.dt"),
+        ({"simulation": {"time_compression": 2.0}}, "component.quasi_static.maneuver.compression"),
+        ({"simulation": {"settle_time": 0.3}}, "component.quasi_static.obstacle.settle_time"),
+        ({"simulation": {"drive_damping": 75.0}}, "component.quasi_static.maneuver.drive_damping"),
+        ({"simulation": {"drive_ramp_fraction": 0.2}}, "component.quasi_static.<scenario>.ramp"),
+        ({"scenarios": {"obstacle": {"drive_distance": 0.2}}}, "component.quasi_static.obstacle.drive_time"),
+    ],
+)
+def test_former_keys_name_the_policy_key_that_replaced_them(old, new):
+    """Each device has one key now, per scenario (component.quasi_static); a config that
+    still sets a former one is told where it went, not only that the key is unknown."""
+    message = _refusal({"component": old})
+    path = ".".join(["component", *next(_paths(old))])
+    assert message.startswith(f"config key '{path}': no longer read; set "), message
+    assert new in message
+
+
+def _paths(tree, prefix=()):
+    for key, value in tree.items():
+        if isinstance(value, dict):
+            yield from _paths(value, (*prefix, key))
+        else:
+            yield (*prefix, key)
 
 
 def test_evaluator_objective_counts_match_the_evaluators():
@@ -198,10 +242,10 @@ def test_added_mass_bound_is_below_the_solvers_figure(tmp_path, band):
             {
                 "mesh": {"radial": 3, "circumferential": 32, "axial": 3},
                 "tread_band": {"enabled": band},
-                "simulation": {"dt": dt},
+                "quasi_static": {"maneuver": {"dt": dt}},
             }
         )
-        bound = hub_ring_added_mass_ratio(settings)
+        bound = hub_ring_added_mass_ratio(settings, dt)
         folder = tmp_path / f"dt{dt}_{x[0]}"
         folder.mkdir()
         solver = _solver_added_mass(folder, settings, x)

@@ -46,9 +46,10 @@ def _dry_run(tmp_path, component: dict, name: str):
     [
         ({"simulation": {"settle_damping": float("nan")}}, "component.simulation.settle_damping': nan is not a finite"),
         ({"simulation": {"timeout": float("nan")}}, "component.simulation.timeout': nan is not a finite"),
-        ({"simulation": {"dt": 1.0}}, "component.simulation.dt': 1.0 s would add at least"),
+        ({"quasi_static": {"maneuver": {"dt": 1.0}}}, "component.quasi_static.maneuver.dt': 1.0 s would add at least"),
+        ({"simulation": {"dt": 7.0e-5}}, "component.simulation.dt': no longer read; set component.quasi_static"),
     ],
-    ids=["settle_damping_nan", "timeout_nan", "dt_1"],
+    ids=["settle_damping_nan", "timeout_nan", "dt_1", "former_dt"],
 )
 def test_bad_values_stop_before_any_job_naming_the_key(tmp_path, component, named):
     result = _dry_run(tmp_path, component, "bad")

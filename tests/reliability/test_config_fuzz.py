@@ -65,7 +65,12 @@ CARD_RANGES = {
         "CONTACT_FACTOR": (2.0, 1e4, False),
         "MAX_STEPS": (1, 2000000000, False),
     },
-    "OUTPUT": {"HISTORY_DT": (0.0, 1e6, True), "STRAIN_DT": (0.0, 1e6, True), "FRAMES": (0, 10000, False)},
+    "OUTPUT": {
+        "HISTORY_DT": (0.0, 1e6, True),
+        "STRAIN_DT": (0.0, 1e6, True),
+        "FRAMES": (0, 10000, False),
+        "OBJECTIVE_START": (0.0, 1e6, False),
+    },
     "SHELL SECTION": {"THICKNESS": (0.0, 10.0, True)},
 }
 
@@ -254,9 +259,11 @@ def _check_decks(settings: dict) -> list[str]:
                 assert math.isfinite(value) and low <= value <= high, (keyword, param, value)
                 assert not (open_low and value == low), (keyword, param, value)
         control = dict(cards)["CONTROL"]
-        assert ("DT" in control) == (settings["simulation"]["dt"] > 0.0)
-        if settings["simulation"]["dt"] > 0.0:
-            assert run_steps(scenario, settings["simulation"]) <= settings["simulation"]["max_steps"]
+        policy = settings["quasi_static"][name]
+        assert ("DT" in control) == (policy["dt"] > 0.0)
+        if policy["dt"] > 0.0:
+            assert run_steps(policy) <= settings["simulation"]["max_steps"]
+        assert 0.0 <= float(dict(cards)["OUTPUT"]["OBJECTIVE_START"]) < float(control["DRIVE_TIME"])
         for line in deck.splitlines():
             if line and not line.startswith("*"):  # material constants
                 assert all(math.isfinite(float(v)) and float(v) > -1.0 for v in line.split(","))

@@ -6,20 +6,36 @@ the tread nodes, or on nodes of their own to be tied to the core). The axle is a
 lowest tread node touches the ground plane z = 0. Node sets: ``HUB`` (inner surface),
 ``TREAD`` (outer surface); element sets: ``WHEEL`` (hexahedra), ``BAND`` (shells).
 
-Kept small and self-contained on purpose: the production mesh (``lunarwheel.mesh``) is
-built by the campaign; this one only has to be a correct, well-shaped wheel for tests.
+Kept small and self-contained on purpose: the production mesh (``lunarwheel.component.mesh``)
+is built by the campaign; this one only has to be a correct, well-shaped wheel for tests.
+The thesis wheel's quasi-static check and benchmark run the campaign's own mesh and decks
+instead (``campaign_decks``), and ``POLICY`` and ``THESIS_MESH`` are the campaign's.
 """
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
+from pathlib import Path
 
 import meshio
 import numpy as np
+import yaml
 
-from lunarwheel.component.deck import solver_material_constants
+from lunarwheel.component.deck import deck_text, solver_material_constants
+from lunarwheel.component.mesh import write_wheel_mesh
+from lunarwheel.component.settings import component_settings
 
-__all__ = ["POLICY", "THESIS_MESH", "WheelMesh", "scenario_deck", "wheel_mesh"]
+__all__ = [
+    "POLICY",
+    "THESIS_CONFIG",
+    "THESIS_MESH",
+    "WheelMesh",
+    "campaign_decks",
+    "scenario_deck",
+    "thesis_settings",
+    "wheel_mesh",
+]
 
 
 @dataclass(frozen=True)
@@ -201,46 +217,49 @@ SCENARIOS = {
     "obstacle": dict(load=490.5, omega=0.29, vx=0.1, vy=0.0, mu=0.3),
 }
 
-#: The thesis wheel's mesh (section 6.1): 1,720 hexahedra, 2 through the radius, 86 around
-#: and 10 across; a band of 1,548 shells, 18 across, tied to the core (the thesis bound its
-#: shell band to the solid by a contact interface).
-THESIS_MESH = dict(n_radial=2, n_circ=86, n_axial=10, band_axial=18)
+#: The campaign's thesis config: the wheel and the quasi-static policy that check 11
+#: (test_quasi_static.py) and solver/bench/bench_wheel.py run, through the campaign's own
+#: mesh and deck code (``campaign_decks``).
+THESIS_CONFIG = Path(__file__).resolve().parents[2] / "config" / "thesis.yaml"
 
-#: The numerical devices of a drive run on the thesis-size wheel, per scenario, checked by
-#: test_quasi_static.py (halving the added mass, the compression or the drive damping, or
-#: doubling the penalty) and timed by solver/bench/bench_wheel.py: selective mass scaling
-#: to DT, the drive K times faster over 1/K of the time (same path), settling, the real
-#: drive and ramp times, damping of the motion relative to the hub while driving, the
-#: solver's default penalty. Keys are scenario_deck's. The objectives are measured from
-#: 0.25 s of real drive on (ramp 0.1 s, then 0.15 s for the swing of the tread's twist that
-#: the start from rest leaves; the swing depends on the ramp and the damping, not on the
-#: wheel). The obstacle run is compressed half as much, with less mass scaling: the wheel meets
-#: the step at 0.33 s of real drive, and the twist peak there is a short transient that
-#: compression 4 inflated and mass scaling damped (half the added mass: +9 %). Settling
-#: takes 0.05 s (load ramped over 0.025 s): with 0.1 s every objective came out the same
-#: to 5 digits. On THESIS_MESH's tied band (its finer shells need more mass scaling than
-#: a band sharing the core's 86 x 10 nodes) the obstacle's DT 4.5e-5 s left the max
-#: torsion +4.99 % from half the added mass; 4e-5 s gives +4.3 %.
-POLICY = {
-    "maneuver": dict(
-        dt=5.5e-5,
-        compression=4.0,
-        settle_time=0.05,
-        real_ramp=0.1,
-        real_startup=0.15,
-        drive_damping=300.0,
-        real_drive_time=0.5,
-    ),
-    "obstacle": dict(
-        dt=4.0e-5,
-        compression=2.0,
-        settle_time=0.05,
-        real_ramp=0.1,
-        real_startup=0.15,
-        drive_damping=300.0,
-        real_drive_time=0.5,
-    ),
-}
+
+def _thesis_component() -> dict:
+    with open(THESIS_CONFIG, encoding="utf-8") as stream:
+        return component_settings(yaml.safe_load(stream)["component"])
+
+
+def _thesis_mesh() -> dict:
+    """``wheel_mesh`` divisions of config/thesis.yaml's wheel."""
+    settings = _thesis_component()
+    mesh, band = settings["mesh"], settings["tread_band"]
+    return dict(
+        n_radial=mesh["radial"], n_circ=mesh["circumferential"], n_axial=mesh["axial"], band_axial=band["tied_axial"]
+    )
+
+
+def _scenario_deck_policy(policy: dict) -> dict:
+    """A campaign policy (``component.quasi_static.<scenario>``) as ``scenario_deck`` keys."""
+    return dict(
+        dt=policy["dt"],
+        compression=policy["compression"],
+        settle_time=policy["settle_time"],
+        real_ramp=policy["ramp"],
+        real_startup=policy["startup"],
+        drive_damping=policy["drive_damping"],
+        real_drive_time=policy["drive_time"],
+    )
+
+
+#: The thesis wheel's mesh (section 6.1), as config/thesis.yaml has it: 1,720 hexahedra,
+#: 2 through the radius, 86 around and 10 across; a band of 1,548 shells, 18 across, tied
+#: to the core (the thesis bound its shell band to the solid by a contact interface).
+THESIS_MESH = _thesis_mesh()
+
+#: The quasi-static policy of each drive scenario, the campaign's own
+#: (``component.quasi_static`` of workflow/schemas/component.schema.yaml, README and
+#: solver/DECK.md say why), in ``scenario_deck``'s keys.
+POLICY = {name: _scenario_deck_policy(p) for name, p in component_settings({})["quasi_static"].items()}
+
 
 #: Table 6-4 of the thesis, solution MT (the stiffest in torsion): E_xx, E_yy, E_zz, G_xy,
 #: G_yz, G_zx (Pa), nu_xy, nu_yz, nu_zx, density (kg/m^3).
@@ -362,3 +381,43 @@ def scenario_deck(
         + extra_output,
     ]
     return "\n".join(lines) + "\n"
+
+
+# --------------------------------------------------------------------------- the campaign's decks
+
+
+def thesis_settings(quasi_static_changes=None, **component_changes):
+    """Validated component settings of config/thesis.yaml, with per-scenario policy changes
+    (``{scenario: {key: value}}``) and top-level component keys replaced."""
+    component = copy.deepcopy(_thesis_component())
+    for scenario, changes in (quasi_static_changes or {}).items():
+        component["quasi_static"][scenario].update(changes)
+    component.update(component_changes)
+    return component_settings(component)
+
+
+def campaign_decks(folder, settings, core=CORE_MT, scenarios=("maneuver", "obstacle"), extra_ground=""):
+    """Write the campaign's mesh (``mesh.inp``) and one deck per scenario into ``folder``.
+
+    The decks are ``lunarwheel.component.deck.deck_text`` of ``core`` (as ``CORE_MT``: the
+    design's x, y, z constants and its density) on the campaign's mesh code
+    (``write_wheel_mesh``), exactly what an evaluation of that design runs.
+    ``extra_ground`` is appended to the ``*GROUND`` card (", PENALTY=..."; the campaign
+    leaves the penalty to the solver). Returns ``{scenario: deck path}``.
+    """
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    info = write_wheel_mesh(settings, folder / "mesh.inp", folder / "mesh.json")
+    names = ("E_xx", "E_yy", "E_zz", "G_xy", "G_yz", "G_zx", "nu_xy", "nu_yz", "nu_zx")
+    physical = {**dict(zip(names, core[:9])), "rho_rel": core[9] / settings["base_density"]}
+    decks = {}
+    for scenario in scenarios:
+        text = deck_text(settings, physical, scenario, "mesh.inp", info)
+        if extra_ground:
+            lines = text.splitlines(keepends=True)
+            index = next(i for i, line in enumerate(lines) if line.startswith("*GROUND"))
+            lines[index] = lines[index].rstrip("\n") + extra_ground + "\n"
+            text = "".join(lines)
+        decks[scenario] = folder / f"{scenario}.deck"
+        decks[scenario].write_text(text)
+    return decks

@@ -37,7 +37,7 @@ import referencing
 import referencing.jsonschema
 import yaml
 
-from .config_relations import relation_violations
+from .config_relations import MOVED_KEYS, relation_violations
 
 __all__ = ["ConfigError", "SCHEMA_DIR", "load_config", "validate_config", "validate_section"]
 
@@ -172,7 +172,10 @@ def _key_path(error: jsonschema.ValidationError) -> str:
         known = set(error.schema.get("properties", {}))
         unknown = sorted(set(error.instance) - known)
         if unknown:
+            moved = MOVED_KEYS.get(tuple(str(part) for part in error.absolute_path) + (unknown[0],))
             path = ".".join(filter(None, [path, unknown[0]]))
+            if moved:
+                return f"config key '{path}': no longer read; set {moved} instead"
             return f"config key '{path}': unknown key (allowed: {', '.join(sorted(known))})"
     return f"config key '{path or '<top>'}': {error.message}"
 

@@ -13,15 +13,16 @@ component
     ``geometry.D_h < geometry.D_w``; ``mesh.radial`` a multiple of ``layers``; every
     ``design_space`` bound pair lower < upper; every ``tradeoffs`` weight triple sums to 1
     (eq 6.4); ``algorithm.evaluations >= algorithm.population``; ``hypervolume_reference``
-    has one value per objective of the ``evaluator``; per scenario: a non-zero hub
-    velocity (``vx``, ``vy``) whose drive (``drive_distance``, ``time_compression``) lasts
-    at most the solver's longest DRIVE_TIME, ``obstacle_edge_radius <= obstacle_height`` and, with an
-    explicit geometry, ``obstacle_height`` below the axle (``D_w / 2``); with mass scaling
-    (``simulation.dt > 0``): the run of each scenario (``settle_time`` + the compressed
-    drive time) within ``simulation.max_steps`` steps of ``dt``, and ``dt`` small enough
-    that the solver's MAX_ADDED_MASS (100 times the physical mass, solver/DECK.md) would
-    not refuse the most favourable design of the design space (see
-    :func:`hub_ring_added_mass_ratio`).
+    has one value per objective of the ``evaluator``; with ``tread_band.tied_axial`` the
+    band enabled; per scenario: a non-zero hub velocity (``vx``, ``vy``),
+    ``obstacle_edge_radius <= obstacle_height`` and, with an explicit geometry,
+    ``obstacle_height`` below the axle (``D_w / 2``); per scenario's policy
+    (``quasi_static.<scenario>``): ``ramp + startup`` below ``drive_time`` (the
+    objectives need a measured part), and with mass scaling (``dt > 0``) the run
+    (``settle_time`` + the compressed drive) within ``simulation.max_steps`` steps of
+    ``dt``, and ``dt`` small enough that the solver's MAX_ADDED_MASS (100 times the
+    physical mass, solver/DECK.md) would not refuse the most favourable design of the
+    design space (see :func:`hub_ring_added_mass_ratio`).
 system
     ``prospecting.slope_fractions`` one share per ``prospecting.slopes_deg``; the level,
     turn and slope shares sum to 1; every ``bounds`` pair lower <= upper; the smallest hub
@@ -43,6 +44,7 @@ __all__ = [
     "cells_violations",
     "drive_time",
     "run_steps",
+    "MOVED_KEYS",
     "hub_ring_added_mass_ratio",
     "EVALUATOR_OBJECTIVES",
     "SOLVER_MAX_ADDED_MASS",
@@ -63,20 +65,40 @@ SHARE_TOLERANCE = 1.0e-5
 SOLVER_MAX_TIME = 1.0e6
 
 
-def drive_time(scenario: dict, simulation: dict) -> float:
-    """Compressed drive time of a scenario (s): distance / hub speed / time compression."""
-    speed = math.hypot(scenario["vx"], scenario["vy"])
-    return scenario["drive_distance"] / speed / simulation["time_compression"]
+#: Keys of former configs that the quasi-static policy replaced: ``(stage, key path)`` ->
+#: where the value is set now. The config's validation names the new place instead of
+#: calling the old key unknown.
+MOVED_KEYS = {
+    ("component", "simulation", name): f"component.quasi_static.maneuver.{new} and component.quasi_static.obstacle.{new}"
+    for name, new in (
+        ("dt", "dt"),
+        ("time_compression", "compression"),
+        ("settle_time", "settle_time"),
+        ("drive_damping", "drive_damping"),
+    )
+}
+MOVED_KEYS[("component", "simulation", "drive_ramp_fraction")] = (
+    "component.quasi_static.<scenario>.ramp (s of real drive) and .startup"
+)
+for _scenario in ("maneuver", "obstacle"):
+    MOVED_KEYS[("component", "scenarios", _scenario, "drive_distance")] = (
+        f"component.quasi_static.{_scenario}.drive_time (s of real drive; distance = time x hub speed)"
+    )
 
 
-def run_steps(scenario: dict, simulation: dict) -> float:
-    """Steps of ``simulation.dt`` a scenario's run needs (the solver's count, solver/src/run.c)."""
-    total = simulation["settle_time"] + drive_time(scenario, simulation)
-    return math.ceil(total / simulation["dt"] * (1.0 - 1e-12))
+def drive_time(policy: dict) -> float:
+    """Compressed drive time of a scenario's run (s): real drive time / compression."""
+    return policy["drive_time"] / policy["compression"]
 
 
-def hub_ring_added_mass_ratio(settings: dict) -> float:
-    """A lower bound of the mass that scaling to ``simulation.dt`` adds conventionally,
+def run_steps(policy: dict) -> float:
+    """Steps of ``policy["dt"]`` a scenario's run needs (the solver's count, solver/src/run.c)."""
+    total = policy["settle_time"] + drive_time(policy)
+    return math.ceil(total / policy["dt"] * (1.0 - 1e-12))
+
+
+def hub_ring_added_mass_ratio(settings: dict, dt: float) -> float:
+    """A lower bound of the mass that scaling to ``dt`` (s) adds conventionally,
     over the physical mass (-), for the most favourable design of the design space.
 
     The solver scales every element whose step is below the target; an element with a
@@ -92,8 +114,8 @@ def hub_ring_added_mass_ratio(settings: dict) -> float:
     the solver scales conventionally (the tread's contact rows) only adds to the true
     figure. Returns 0 without mass scaling.
     """
-    simulation, geometry, mesh = settings["simulation"], settings["geometry"], settings["mesh"]
-    if simulation["dt"] <= 0.0:
+    geometry, mesh = settings["geometry"], settings["mesh"]
+    if dt <= 0.0:
         return 0.0
     r_hub, r_out, width = geometry["D_h"] / 2.0, geometry["D_w"] / 2.0, geometry["b_w"]
     ring = (r_out - r_hub) / mesh["radial"]
@@ -102,7 +124,7 @@ def hub_ring_added_mass_ratio(settings: dict) -> float:
     rho_high = space["rho_rel"][1] * settings["base_density"]
     rho_low = space["rho_rel"][0] * settings["base_density"]
     eigenvalue = 4.0 * space["modulus"][0] / (rho_high * size**2)
-    allowed = (2.0 * SOLVER_SAFETY / simulation["dt"]) ** 2
+    allowed = (2.0 * SOLVER_SAFETY / dt) ** 2
     ring_share = ((r_hub + ring) ** 2 - r_hub**2) / (r_out**2 - r_hub**2)
     band = settings["tread_band"]
     band_over_core = 0.0
@@ -169,22 +191,21 @@ def component_violations(section: dict) -> list[tuple[str, str]]:
                 f"has {len(reference)} values; component.evaluator = {section['evaluator']} has {objectives} objectives",
             )
         )
-    simulation = section["simulation"]
+    band = section["tread_band"]
+    if band["tied_axial"] is not None and not band["enabled"]:
+        found.append(
+            (
+                "tread_band.tied_axial",
+                f"{band['tied_axial']} asks for a tied band, but component.tread_band.enabled is false",
+            )
+        )
+    max_steps = section["simulation"]["max_steps"]
     for name, scenario in section["scenarios"].items():
         key = f"scenarios.{name}"
+        policy_key = f"quasi_static.{name}"
+        policy = section["quasi_static"][name]
         if scenario["vx"] == 0.0 and scenario["vy"] == 0.0:
             found.append((f"{key}.vx", f"the drive needs a hub velocity: component.{key}.vx and .vy are both 0"))
-            continue
-        drive = drive_time(scenario, simulation)
-        if drive > SOLVER_MAX_TIME:
-            found.append(
-                (
-                    f"{key}.vx",
-                    f"the drive of component.{key}.drive_distance at this hub speed (vx, vy) and "
-                    f"component.simulation.time_compression takes {drive:.3g} s > {SOLVER_MAX_TIME:g} s, "
-                    "the longest DRIVE_TIME the solver reads",
-                )
-            )
             continue
         height = scenario["obstacle_height"]
         if height > 0.0 and scenario["obstacle_edge_radius"] > height:
@@ -201,28 +222,40 @@ def component_violations(section: dict) -> list[tuple[str, str]]:
                     f"{height} m is not below the axle (component.geometry.D_w / 2 = {geometry['D_w'] / 2.0} m)",
                 )
             )
-        if simulation["dt"] > 0.0:
-            steps = run_steps(scenario, simulation)
-            if steps > simulation["max_steps"]:
+        # drive_time <= 1e6 s (the schema) and compression >= 1 keep the compressed drive
+        # within the solver's longest DRIVE_TIME (SOLVER_MAX_TIME).
+        if not policy["ramp"] + policy["startup"] < policy["drive_time"]:
+            found.append(
+                (
+                    f"{policy_key}.startup",
+                    f"component.{policy_key}.ramp + startup = {policy['ramp'] + policy['startup']:.6g} s "
+                    f"leave nothing of component.{policy_key}.drive_time = {policy['drive_time']} s to measure "
+                    "the objectives on",
+                )
+            )
+        if policy["dt"] > 0.0:
+            steps = run_steps(policy)
+            if steps > max_steps:
                 found.append(
                     (
-                        "simulation.dt",
-                        f"{simulation['dt']} s needs {steps:.0f} steps for the {name} run "
-                        f"(component.simulation.settle_time + the drive of component.{key}) > "
-                        f"component.simulation.max_steps = {simulation['max_steps']}",
+                        f"{policy_key}.dt",
+                        f"{policy['dt']} s needs {steps:.0f} steps for the {name} run "
+                        f"(component.{policy_key}.settle_time + drive_time / compression) > "
+                        f"component.simulation.max_steps = {max_steps}",
                     )
                 )
-    ratio = hub_ring_added_mass_ratio(section)
-    if ratio > SOLVER_MAX_ADDED_MASS:
-        found.append(
-            (
-                "simulation.dt",
-                f"{simulation['dt']} s would add at least {ratio:.3g} times the wheel's mass to its hub ring "
-                f"for every design (the solver refuses above {SOLVER_MAX_ADDED_MASS:g}, MAX_ADDED_MASS); "
-                "use a smaller dt, or 0 for the stable step (with component.mesh, component.geometry, "
-                "component.design_space)",
+                continue
+        ratio = hub_ring_added_mass_ratio(section, policy["dt"])
+        if ratio > SOLVER_MAX_ADDED_MASS:
+            found.append(
+                (
+                    f"{policy_key}.dt",
+                    f"{policy['dt']} s would add at least {ratio:.3g} times the wheel's mass to its hub ring "
+                    f"for every design (the solver refuses above {SOLVER_MAX_ADDED_MASS:g}, MAX_ADDED_MASS); "
+                    "use a smaller dt, or 0 for the stable step (with component.mesh, component.geometry, "
+                    "component.design_space)",
+                )
             )
-        )
     return found
 
 

@@ -158,6 +158,16 @@ properties:
         type: boolean
         description: Model the band (shell elements on the outer surface) (-).
         default: false
+      tied_axial:
+        type: [integer, "null"]
+        minimum: 1
+        maximum: 256
+        description: >
+          null = the band's shells sit on the core's outer nodes; an integer = the band has
+          nodes of its own, this many shells across the width (the core's divisions around
+          it), tied to the core's outer faces (*TIE): the thesis wheel's band of 86 x 18 =
+          1,548 shells on a 2 x 86 x 10 core (section 6.1) (-).
+        default: null
       thickness:
         type: number
         exclusiveMinimum: 0
@@ -195,70 +205,52 @@ properties:
         type: object
         $ref: "#/$defs/scenario"
         description: Skid-steer manoeuvre; gives the maximum lateral deflection.
-        default: {load: 490.5, omega: 0.29, vx: 0.0, vy: 0.3, mu: 0.3, obstacle_height: 0.0, drive_distance: 0.15}
+        default: {load: 490.5, omega: 0.29, vx: 0.0, vy: 0.3, mu: 0.3, obstacle_height: 0.0}
       obstacle:
         type: object
         $ref: "#/$defs/scenario"
         description: Drive over a step; gives the RMS contact area and the maximum torsion.
-        default: {load: 490.5, omega: 0.29, vx: 0.1, vy: 0.0, mu: 0.3, obstacle_height: 0.03, drive_distance: 0.2}
+        default: {load: 490.5, omega: 0.29, vx: 0.1, vy: 0.0, mu: 0.3, obstacle_height: 0.03, obstacle_clearance: 0.0291}
+  quasi_static:
+    type: object
+    additionalProperties: false
+    description: >
+      The quasi-static policy: the numerical devices of each drive scenario's run (mass
+      scaling, drive-time compression, settling, the start-up ramp and the part of the drive
+      left out of the objectives, the drive damping) and the real drive time. The objectives
+      (eq 6.1) describe a slow drive and must not follow these devices:
+      tests/solver/test_quasi_static.py (check 11) perturbs each one on the thesis wheel
+      (config/thesis.yaml, Table 6-4 MT design) and solver/bench/bench_wheel.py times the
+      same decks. A scenario given in part keeps the rest of its own default.
+    default: {}
+    properties:
+      maneuver:
+        type: object
+        $ref: "#/$defs/quasi_static"
+        description: Policy of the skid-steer manoeuvre run.
+        default: {dt: 5.5e-5, compression: 4.0, settle_time: 0.05, ramp: 0.1, startup: 0.15, drive_damping: 300.0, drive_time: 0.5}
+      obstacle:
+        type: object
+        $ref: "#/$defs/quasi_static"
+        description: >
+          Policy of the step run: compressed half as much as the manoeuvre and with less
+          mass scaling, because the twist peak when the wheel meets the step is a short
+          transient that compression 4 inflated and mass scaling damped.
+        default: {dt: 4.0e-5, compression: 2.0, settle_time: 0.05, ramp: 0.1, startup: 0.15, drive_damping: 300.0, drive_time: 0.5}
   simulation:
     type: object
     additionalProperties: false
-    description: Solver settings shared by every evaluation.
+    description: >
+      Solver settings shared by every evaluation of both scenarios (the per-scenario
+      devices are component.quasi_static).
     default: {}
     properties:
-      time_compression:
-        type: number
-        minimum: 1
-        maximum: 1000
-        description: >
-          Factor (-) by which the drive velocities and spin rate are raised and the drive
-          time shortened (same distance and slip): the drive is quasi-static, so this buys
-          steps at the price of inertia effects.
-        default: 1.0
-      settle_time:
-        type: number
-        exclusiveMinimum: 0
-        maximum: 100
-        description: Settling phase, load ramped on with damping (s).
-        default: 0.3
       settle_damping:
         type: number
         minimum: 0
         maximum: 1.0e+5
         description: Mass-proportional damping while settling (1/s).
         default: 60.0
-      drive_damping:
-        type: number
-        minimum: 0
-        maximum: 1.0e+5
-        description: >
-          Damping of the motion relative to the hub while driving (1/s): it calms the
-          vibrations the start-up ramp leaves without dragging the rolling, sliding wheel.
-          It resists deformation rates, so it adds to the force of a wheel denting on the
-          step (solver/DECK.md, DRIVE_DAMPING). On config/thesis.yaml (MT design) half of
-          75 1/s moves every objective by less than 1.5 %; with 300 1/s (and mass scaling to
-          1e-4 s) the obstacle's maximum torsion was 16 % above the run without mass scaling.
-        default: 75.0
-      drive_ramp_fraction:
-        type: number
-        minimum: 0
-        exclusiveMaximum: 1
-        description: >
-          Fraction of the drive time over which spin and velocity ramp up smoothly (-),
-          below 1: the objectives are measured after the ramp.
-        default: 0.2
-      dt:
-        type: number
-        minimum: 0
-        maximum: 1
-        description: >
-          Target time step for mass scaling (s); 0 = the stable step, no scaling. Refused at
-          load when a scenario's run would need more than max_steps steps of it, or when even
-          the most favourable design of the design space (softest, densest) would get more
-          than the solver's MAX_ADDED_MASS (100 times the wheel's mass) added to the ring of
-          elements on the hub (a lower bound, lunarwheel.config_relations).
-        default: 0.0
       contact_factor:
         type: number
         minimum: 2
@@ -270,7 +262,7 @@ properties:
           default, 24, resolves impacts; the rolling wheel touches slowly: on
           config/config.yaml 24 instead of 4 moves every objective by less than 0.4 % and
           takes 2.3 (manoeuvre) and 1.7 (obstacle) times the steps. No effect on runs with
-          mass scaling (dt > 0), which count the springs 4 times (8 with the obstacle).
+          mass scaling (quasi_static.<scenario>.dt > 0), which count the springs 4 times (8 with the obstacle).
         default: 4.0
       gravity:
         type: number
@@ -459,7 +451,12 @@ $defs:
         type: number
         minimum: 0
         maximum: 1
-        description: Gap between the tread and the step's front face at rest (m).
+        description: >
+          Gap between the tread and the step's front face at rest (m). The obstacle
+          scenario's own default, 0.0291 m, puts the step's front 0.16 m ahead of the hub
+          of the thesis wheel (D_w 0.61 m), where the wheel meets it at about 0.33 s of
+          real drive: after the ramp and the start-up (quasi_static.obstacle), so the
+          measured part holds the meeting and the climb's start.
         default: 0.01
       obstacle_edge_radius:
         type: number
@@ -470,9 +467,71 @@ $defs:
           contact penetrations (about 0.3 mm on the thesis wheel): at a sharp edge a tread
           node line hooks under the edge (solver/DECK.md, *OBSTACLE).
         default: 0.005
-      drive_distance:
+  quasi_static:
+    type: object
+    additionalProperties: false
+    properties:
+      dt:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: >
+          Target time step for selective mass scaling (s); 0 = the stable step, no scaling.
+          Refused at load when the run would need more than simulation.max_steps steps of
+          it, or when even the most favourable design of the design space (softest,
+          densest) would get more than the solver's MAX_ADDED_MASS (100 times the wheel's
+          mass) added to the ring of elements on the hub (a lower bound,
+          lunarwheel.config_relations).
+        default: 0.0
+      compression:
+        type: number
+        minimum: 1
+        maximum: 1000
+        description: >
+          Drive-time compression K (-): the spin rate and hub velocity are multiplied by K
+          and the drive and ramp times divided by K (same path, same slip). It buys steps at
+          the price of inertia effects.
+        default: 1.0
+      settle_time:
         type: number
         exclusiveMinimum: 0
         maximum: 100
-        description: Distance the hub travels in the drive phase (m).
+        description: >
+          Settling phase before the drive, load and gravity ramped on over its first half
+          with simulation.settle_damping (s, not compressed).
+        default: 0.05
+      ramp:
+        type: number
+        minimum: 0
+        maximum: 100
+        description: Smooth ramp of spin and hub velocity from rest (s of real, uncompressed drive).
         default: 0.1
+      startup:
+        type: number
+        minimum: 0
+        maximum: 100
+        description: >
+          Real drive time after the ramp left out of the objectives (s): the start from rest
+          leaves a swing of the tread's twist that belongs to how the run starts, not to the
+          scenario. The objectives are measured from (ramp + startup) / compression of the
+          compressed drive (the deck's OBJECTIVE_START); ramp + startup below drive_time.
+        default: 0.15
+      drive_damping:
+        type: number
+        minimum: 0
+        maximum: 1.0e+5
+        description: >
+          Damping of the motion relative to the hub while driving (1/s): it calms the
+          vibrations the start-up leaves without dragging the rolling, sliding wheel. It
+          resists deformation rates, so it adds to the force of a wheel denting on the step
+          (solver/DECK.md, DRIVE_DAMPING).
+        default: 300.0
+      drive_time:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e+6
+        description: >
+          Real (uncompressed) drive time (s); the hub travels drive_time times its speed
+          (vx, vy of the scenario). The compressed run lasts drive_time / compression, at
+          most the solver's longest DRIVE_TIME.
+        default: 0.5

@@ -15,8 +15,11 @@ Physics choices (all config values, defaults in ``component.schema.yaml``):
   (2, 3), (3, 1), so E1 = E_zz, E2 = E_xx, E3 = E_yy, G12 = G_zx, G23 = G_xy,
   G31 = G_yz, nu12 = nu_zx, nu23 = nu_xy, nu31 = nu_yz. ``cartesian`` maps x, y, z to 1,
   2, 3 in the reference configuration.
-- time compression c: the drive's spin rate and velocities are multiplied by c and the
-  drive time divided by c (same distance, same slip ratio); the settle time is as given.
+- the quasi-static policy (``quasi_static.<scenario>``, one per scenario): the drive's spin
+  rate and velocities are multiplied by the compression K and the real drive and ramp
+  times divided by it (same path, same slip ratio); the settle time is as given; the
+  objectives are measured from (ramp + startup) / K of the drive (OBJECTIVE_START); mass
+  scaling to the policy's dt and its drive damping.
 - the step (obstacle scenario) has its front face ``obstacle_clearance`` ahead of the
   point where the undeformed tread crosses the step's height; its edge is rounded to
   ``obstacle_edge_radius`` (a sharp edge lets the penalty-penetrating tread hook under it).
@@ -31,6 +34,7 @@ from .design_space import layer_materials
 __all__ = [
     "solver_material_constants",
     "scenario_motion",
+    "simulated_time",
     "obstacle_position",
     "contact_factor",
     "drive_cards",
@@ -53,21 +57,27 @@ def solver_material_constants(material: dict, base_density: float, axes: str) ->
     return [material[name] for name in order] + [density]
 
 
-def scenario_motion(scenario: dict, simulation: dict) -> dict:
-    """Compressed drive of one scenario: ``omega`` (rad/s), ``vx``, ``vy`` (m/s),
-    ``drive_time`` and ``ramp`` (s)."""
-    c = simulation["time_compression"]
-    speed = math.hypot(scenario["vx"], scenario["vy"])
-    if speed <= 0.0:
+def scenario_motion(scenario: dict, policy: dict) -> dict:
+    """Compressed drive of one scenario under its quasi-static policy: ``omega`` (rad/s),
+    ``vx``, ``vy`` (m/s), ``drive_time``, ``ramp`` and ``objective_start`` (s of the
+    compressed drive phase)."""
+    k = policy["compression"]
+    if math.hypot(scenario["vx"], scenario["vy"]) <= 0.0:
         raise ValueError("a drive scenario needs a non-zero hub velocity (vx or vy)")
-    drive_time = scenario["drive_distance"] / speed / c
     return {
-        "omega": scenario["omega"] * c,
-        "vx": scenario["vx"] * c,
-        "vy": scenario["vy"] * c,
-        "drive_time": drive_time,
-        "ramp": simulation["drive_ramp_fraction"] * drive_time,
+        "omega": scenario["omega"] * k,
+        "vx": scenario["vx"] * k,
+        "vy": scenario["vy"] * k,
+        "drive_time": policy["drive_time"] / k,
+        "ramp": policy["ramp"] / k,
+        "objective_start": (policy["ramp"] + policy["startup"]) / k,
     }
+
+
+def simulated_time(settings: dict, scenario_name: str) -> float:
+    """Simulated time of one run of a scenario (s): settling plus the compressed drive."""
+    policy = settings["quasi_static"][scenario_name]
+    return policy["settle_time"] + policy["drive_time"] / policy["compression"]
 
 
 def obstacle_position(geometry: dict, height: float, clearance: float) -> float:
@@ -86,16 +96,21 @@ def contact_factor(simulation: dict, scenario: dict) -> float:
 
 
 def drive_cards(
-    scenario: dict, simulation: dict, geometry: dict, strain_interval: float | None = None, frames: int = 0
+    settings: dict, scenario_name: str, geometry: dict, strain_interval: float | None = None, frames: int = 0
 ) -> list[str]:
-    """The cards after the wheel's materials: hub, ground, step, contact, control, output.
+    """The cards after the wheel's materials: hub, ground, step, tie, contact, control, output.
 
     Every deck of a scenario ends with these, the homogeneous evaluation's and the lattice
     wheel's alike (:mod:`lunarwheel.verification.deck`), so two wheels in one scenario differ
-    only in what fills the annulus. ``geometry`` needs ``D_w`` and ``ground_gap``.
+    only in what fills the annulus. ``settings`` are the validated component settings (the
+    scenario, its quasi-static policy, the shared simulation settings); ``geometry`` needs
+    ``D_w`` and ``ground_gap``.
     """
-    motion = scenario_motion(scenario, simulation)
-    total = simulation["settle_time"] + motion["drive_time"]
+    scenario = settings["scenarios"][scenario_name]
+    policy = settings["quasi_static"][scenario_name]
+    simulation = settings["simulation"]
+    motion = scenario_motion(scenario, policy)
+    total = policy["settle_time"] + motion["drive_time"]
     lines = [
         f"*HUB, NSET=HUB, MASS={_num(simulation['hub_mass'])}, LOAD={_num(scenario['load'])}, "
         f"OMEGA={_num(motion['omega'])}, VX={_num(motion['vx'])}, VY={_num(motion['vy'])}, "
@@ -110,16 +125,19 @@ def drive_cards(
         )
     lines.append("*CONTACT, NSET=TREAD")
     control = (
-        f"*CONTROL, SETTLE_TIME={_num(simulation['settle_time'])}, DRIVE_TIME={_num(motion['drive_time'])}, "
-        f"DAMPING={_num(simulation['settle_damping'])}, DRIVE_DAMPING={_num(simulation['drive_damping'])}, "
+        f"*CONTROL, SETTLE_TIME={_num(policy['settle_time'])}, DRIVE_TIME={_num(motion['drive_time'])}, "
+        f"DAMPING={_num(simulation['settle_damping'])}, DRIVE_DAMPING={_num(policy['drive_damping'])}, "
         f"GRAVITY={_num(simulation['gravity'])}, ENERGY_TOL={_num(simulation['energy_tol'])}, "
         f"MAX_STEPS={int(simulation['max_steps'])}, "
         f"CONTACT_FACTOR={_num(contact_factor(simulation, scenario))}"
     )
-    if simulation["dt"] > 0.0:
-        control += f", DT={_num(simulation['dt'])}"
+    if policy["dt"] > 0.0:
+        control += f", DT={_num(policy['dt'])}"
     lines.append(control)
-    output = f"*OUTPUT, HISTORY_DT={_num(total / simulation['history_points'])}"
+    output = (
+        f"*OUTPUT, HISTORY_DT={_num(total / simulation['history_points'])}, "
+        f"OBJECTIVE_START={_num(motion['objective_start'])}"
+    )
     if strain_interval is not None:
         output += f", STRAINS=YES, STRAIN_DT={_num(strain_interval)}"
     if frames > 0:
@@ -156,8 +174,6 @@ def deck_text(
     frames : int, optional
         Number of ParaView frames (``frame_NNNN.vtu`` + ``frames.pvd``); 0 = none.
     """
-    scenario = settings["scenarios"][scenario_name]
-    simulation = settings["simulation"]
     geometry = mesh_info["geometry"]
     lines = [
         f"** lunarwheel component evaluation, scenario {scenario_name}",
@@ -179,5 +195,8 @@ def deck_text(
             f"{_num(band['E'])}, {_num(band['nu'])}, {_num(band['density'])}",
             f"*SHELL SECTION, ELSET=BAND, MATERIAL=BAND, THICKNESS={_num(band['thickness'])}",
         ]
-    lines += drive_cards(scenario, simulation, geometry, strain_interval, frames)
+        if band["tied_axial"] is not None:
+            # the band's own nodes follow the core's outer faces (lunarwheel.component.mesh)
+            lines.append("*TIE, NSET=BAND_NODES, ELSET=CORE")
+    lines += drive_cards(settings, scenario_name, geometry, strain_interval, frames)
     return "\n".join(lines) + "\n"

@@ -32,7 +32,7 @@ from concurrent.futures import FIRST_EXCEPTION, ThreadPoolExecutor, wait
 
 import numpy as np
 
-from .deck import scenario_motion
+from .deck import simulated_time
 from .evaluators import evaluator_for
 
 __all__ = ["evaluate_design", "evaluate_batch", "batch_members", "n_batches"]
@@ -147,7 +147,6 @@ def evaluate_batch(
 
 def _simulated_time(settings: dict, scenario: str) -> float:
     """Simulated time of one run of ``scenario`` (s, settling and drive); 0 if not a drive."""
-    drive = settings["scenarios"].get(scenario)
-    if drive is None:
+    if scenario not in settings["scenarios"]:
         return 0.0
-    return settings["simulation"]["settle_time"] + scenario_motion(drive, settings["simulation"])["drive_time"]
+    return simulated_time(settings, scenario)

@@ -3,12 +3,18 @@
 The wheel core is the annulus between the hub diameter D_h and the wheel diameter D_w,
 width b_w along the axle (y), meshed with ``radial x circumferential x axial`` 8-node
 hexahedra. The optional tread band is a layer of 4-node shells on the outer surface,
-sharing its nodes. Sets (names as the deck uses them):
+either sharing its nodes or, *tied*, on nodes of its own (``band_axial`` shells across the
+width at the core's angles), which the deck ties to the core's outer faces: the thesis
+wheel's band of 86 x 18 shells covers a core of 86 x 10 (section 6.1). Sets (names as the
+deck uses them):
 
 - ``CORE_L1`` .. ``CORE_Ln``: hexahedra of each radial material layer (L1 innermost),
   equal radial thickness; ``BAND``: the tread shells;
 - ``HUB``: nodes on the inner surface (r = D_h/2), driven as one rigid body;
-- ``TREAD``: nodes on the outer surface (r = D_w/2), the contact nodes.
+- ``TREAD``: nodes on the outer surface (r = D_w/2), the contact nodes: the band's own
+  nodes when it is tied;
+- tied band only: ``BAND_NODES`` (the band's nodes, the tie's slaves) and ``CORE`` (every
+  hexahedron, the faces they are tied to).
 
 Axes (Table 6-1): x forward, y along the axle, z up; the hub centre sits at
 (0, 0, D_w/2 + gap) so the lowest tread node is ``gap`` above the ground z = 0. The outer
@@ -63,7 +69,13 @@ def wheel_geometry(settings: dict, targets_path=None) -> WheelGeometry:
 
 
 def build_wheel_mesh(
-    geometry: dict, radial: int, circumferential: int, axial: int, layers: int = 1, band: bool = False
+    geometry: dict,
+    radial: int,
+    circumferential: int,
+    axial: int,
+    layers: int = 1,
+    band: bool = False,
+    band_axial: int | None = None,
 ) -> meshio.Mesh:
     """Build the wheel mesh (see the module docstring for layout and sets).
 
@@ -77,7 +89,12 @@ def build_wheel_mesh(
         Radial material layers (element sets ``CORE_L1``..).
     band : bool
         Add the tread band shells (element set ``BAND``).
+    band_axial : int, optional
+        None: the band's shells share the core's outer nodes. Otherwise the band has nodes
+        of its own, ``band_axial`` shells across the width (a tied band; needs ``band``).
     """
+    if band_axial is not None and (not band or band_axial < 1):
+        raise ValueError(f"a tied band needs band=True and band_axial >= 1, got band={band}, band_axial={band_axial}")
     if radial % layers:
         raise ValueError(f"radial divisions {radial} are not a multiple of layers {layers}")
     r_hub, r_out = geometry["D_h"] / 2.0, geometry["D_w"] / 2.0
@@ -118,20 +135,46 @@ def build_wheel_mesh(
     for layer in range(layers):
         members = np.flatnonzero(layer_of == layer)
         cell_sets[f"CORE_L{layer + 1}"] = [members] + [np.array([], dtype=int)] * (n_blocks - 1)
-    if band:
+    point_sets = {}
+    if band and band_axial is not None:
+        # The band's own nodes at the core's angles on the outer radius, band_axial + 1
+        # across the width; the same corner order as the shared band's.
+        first = len(points)
+        band_ys = np.linspace(-geometry["b_w"] / 2.0, geometry["b_w"] / 2.0, band_axial + 1)
+        tb, yb = np.meshgrid(angles, band_ys, indexing="ij")
+        band_points = np.column_stack(
+            [(r_out * np.sin(tb)).ravel(), yb.ravel(), (z_centre - r_out * np.cos(tb)).ravel()]
+        )
+        band_points[np.abs(band_points[:, 0]) < 1e-15, 0] = 0.0
+        points = np.vstack([points, band_points])
+
+        def band_node(j, k):
+            return first + (j % circumferential) * (band_axial + 1) + k
+
+        jb, kb = np.meshgrid(np.arange(circumferential), np.arange(band_axial), indexing="ij")
+        jb, kb = jb.ravel(), kb.ravel()
+        quads = np.column_stack([band_node(jb, kb), band_node(jb, kb + 1), band_node(jb + 1, kb + 1), band_node(jb + 1, kb)])
+        point_sets["BAND_NODES"] = np.arange(first, len(points))
+    elif band:
         jb, kb = np.meshgrid(np.arange(circumferential), np.arange(axial), indexing="ij")
         jb, kb = jb.ravel(), kb.ravel()
         # Outward normal: (axial) x (circumferential) order of the corners.
         quads = np.column_stack(
             [node(radial, jb, kb), node(radial, jb, kb + 1), node(radial, jb + 1, kb + 1), node(radial, jb + 1, kb)]
         )
+    if band:
         cells.append(meshio.CellBlock("quad", quads))
         for name in list(cell_sets):
             cell_sets[name] = [cell_sets[name][0], np.array([], dtype=int)]
         cell_sets["BAND"] = [np.array([], dtype=int), np.arange(len(quads))]
     hub = np.array([node(0, jj, kk) for jj in range(circumferential) for kk in range(axial + 1)])
-    tread = np.array([node(radial, jj, kk) for jj in range(circumferential) for kk in range(axial + 1)])
-    return meshio.Mesh(points, cells, point_sets={"HUB": hub, "TREAD": tread}, cell_sets=cell_sets)
+    if "BAND_NODES" in point_sets:
+        # the band's nodes touch the ground; the core's outer faces carry them
+        tread = point_sets["BAND_NODES"]
+        cell_sets["CORE"] = [np.arange(len(hexes)), np.array([], dtype=int)]
+    else:
+        tread = np.array([node(radial, jj, kk) for jj in range(circumferential) for kk in range(axial + 1)])
+    return meshio.Mesh(points, cells, point_sets={"HUB": hub, "TREAD": tread, **point_sets}, cell_sets=cell_sets)
 
 
 def mesh_text(mesh: meshio.Mesh) -> str:
@@ -161,6 +204,7 @@ def write_wheel_mesh(settings: dict, mesh_path, info_path, targets_path=None) ->
         divisions["axial"],
         settings["layers"],
         settings["tread_band"]["enabled"],
+        settings["tread_band"]["tied_axial"],
     )
     text = mesh_text(mesh)
     write_bytes_atomic(mesh_path, text.encode("utf-8"))

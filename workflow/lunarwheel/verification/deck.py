@@ -49,7 +49,7 @@ def lattice_deck_text(
     Parameters
     ----------
     component_settings : dict
-        Validated component settings (scenarios, simulation).
+        Validated component settings (scenarios, their quasi-static policies, simulation).
     scenario_name : str
         ``maneuver`` or ``obstacle``.
     wheel : LatticeWheel
@@ -67,8 +67,6 @@ def lattice_deck_text(
     frames : int
         ParaView frames to write.
     """
-    scenario = component_settings["scenarios"][scenario_name]
-    simulation = component_settings["simulation"]
     geometry = {"D_w": wheel.geometry["D_w"], "ground_gap": wheel.geometry["ground_gap"]}
     lines = [
         f"** lunarwheel lattice wheel ({wheel.arrangement}), scenario {scenario_name}",
@@ -87,5 +85,5 @@ def lattice_deck_text(
     ]
     if len(wheel.mesh.point_sets["STRUT_TREAD"]):
         lines.append("*TIE, NSET=STRUT_TREAD, ELSET=BAND")
-    lines += drive_cards(scenario, simulation, geometry, frames=frames)
+    lines += drive_cards(component_settings, scenario_name, geometry, frames=frames)
     return "\n".join(lines) + "\n"

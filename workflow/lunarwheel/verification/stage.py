@@ -81,7 +81,8 @@ def _wheel_rows(row, tradeoff, settings, component_settings, targets, geometry, 
     write_bytes_atomic(workdir / "wheel.inp", text.encode("utf-8"))
     shell = tread_shell(component_settings, settings["skin"])
     sim_settings = json.loads(json.dumps(component_settings))
-    sim_settings["simulation"]["dt"] = settings["dt"]
+    for policy in sim_settings["quasi_static"].values():  # the lattice's own mass-scaling step
+        policy["dt"] = settings["dt"]
     sources = _objective_sources(component_settings)
     homogeneous = {column: float(tradeoff[column]) for column in sources}
     rows = []
