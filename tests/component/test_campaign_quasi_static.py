@@ -1,15 +1,13 @@
-"""The thesis campaign's numerical settings do not set its objectives.
+"""The embedded default campaign's quasi-static policy does not set its objectives.
 
-``config/thesis.yaml`` runs each drive at the real rates (no time compression) with
-selective mass scaling of the steel band (``simulation.dt``) and the schema's drive damping
-(the damping of the motion relative to the hub). Both are numerical devices: on the Table
-6-4 MT design, with the campaign's own decks (``lunarwheel.component.deck``) and mesh, halving the
-added mass (dt / sqrt 2) or the drive damping must move each objective by less than 5 %; the
-slow case also requires the campaign's objectives within 5 % of the same runs without mass
-scaling (about 4 min). The embedded default campaign (no band, the stable step) is checked
-for the drive damping alone. With the former settings (dt 1e-4 s, 300 1/s) the obstacle's maximum
-torsion was 16 % above that run: the wheel meets the step during the start-up ramp and the
-measured part opens while it still rings.
+``config/config.yaml`` runs the schema's quasi-static policy (``component.quasi_static``:
+each drive compressed, 4 times the manoeuvre and 2 times the step, the objectives measured
+from 0.25 s of real drive on, drive damping 300 1/s) on a wheel without a band, at its
+stable step and with 0.2 s of settling. The compression and the drive damping are
+numerical devices: on the Table 6-4 MT design, with the campaign's own decks
+(``lunarwheel.component.deck``) and mesh, halving either must move each objective by less
+than 5 %. The thesis wheel (config/thesis.yaml, with mass scaling of its tied band) is
+check 11, tests/solver/test_quasi_static.py, on the same deck code.
 """
 
 import copy
@@ -36,17 +34,20 @@ MT = dict(
 MT_DENSITY = 20.3
 
 
-def _campaign_settings(config_name, simulation_changes=None):
-    """Validated component settings of ``config/<config_name>``, simulation keys replaced."""
+def _campaign_settings(config_name, factors=None):
+    """Validated component settings of ``config/<config_name>``, each scenario's policy key
+    in ``factors`` multiplied by its factor."""
     config = yaml.safe_load((ROOT / "config" / config_name).read_text())
-    component = copy.deepcopy(config.get("component", {}))
-    component["simulation"] = {**component.get("simulation", {}), **(simulation_changes or {})}
-    return component_settings(component)
+    settings = component_settings(copy.deepcopy(config.get("component", {})))
+    for policy in settings["quasi_static"].values():
+        for key, factor in (factors or {}).items():
+            policy[key] *= factor
+    return component_settings(settings)
 
 
-def _objectives(folder, simulation_changes, config_name="thesis.yaml"):
+def _objectives(folder, factors, config_name="config.yaml"):
     """Both scenarios of a campaign config for the MT design: {objective: value}."""
-    settings = _campaign_settings(config_name, simulation_changes)
+    settings = _campaign_settings(config_name, factors)
     folder.mkdir(parents=True)
     info = write_wheel_mesh(settings, folder / "mesh.inp", folder / "mesh.json")
     physical = {**MT, "rho_rel": MT_DENSITY / settings["base_density"]}
@@ -72,39 +73,19 @@ def baseline(tmp_path_factory):
     return _objectives(tmp_path_factory.mktemp("campaign_qs") / "baseline", {})
 
 
-@pytest.mark.parametrize("variant", ["half-added-mass", "half-drive-damping"])
-def test_thesis_campaign_objectives_do_not_follow_the_devices(tmp_path, baseline, variant):
-    simulation = _campaign_settings("thesis.yaml")["simulation"]
-    assert simulation["dt"] > 0, "thesis.yaml is expected to use mass scaling"
-    changes = (
-        {"dt": simulation["dt"] / 2**0.5}
-        if variant == "half-added-mass"
-        else {"drive_damping": simulation["drive_damping"] / 2}
-    )
-    moved = {name: value / baseline[name] - 1 for name, value in _objectives(tmp_path / variant, changes).items()}
+def test_default_campaign_runs_at_its_stable_step():
+    """No band, so no mass scaling: the device the thesis wheel needs is absent here."""
+    settings = _campaign_settings("config.yaml")
+    assert not settings["tread_band"]["enabled"]
+    assert all(policy["dt"] == 0.0 for policy in settings["quasi_static"].values())
+
+
+@pytest.mark.parametrize(
+    ("variant", "factors"),
+    [("half-compression", {"compression": 0.5}), ("half-drive-damping", {"drive_damping": 0.5})],
+    ids=["half-compression", "half-drive-damping"],
+)
+def test_default_campaign_objectives_do_not_follow_the_devices(tmp_path, baseline, variant, factors):
+    moved = {name: value / baseline[name] - 1 for name, value in _objectives(tmp_path / variant, factors).items()}
     report = ", ".join(f"{name} {value:+.2%}" for name, value in moved.items())
     assert all(abs(v) < 0.05 for v in moved.values()), f"{variant}: {report} (baseline {baseline})"
-
-
-def test_default_campaign_objectives_do_not_follow_the_drive_damping(tmp_path):
-    """The embedded default (config/config.yaml: no band, the stable step, so no mass
-    scaling): only the drive damping is a device there."""
-    simulation = _campaign_settings("config.yaml")["simulation"]
-    assert simulation["dt"] == 0
-    base = _objectives(tmp_path / "baseline", {}, "config.yaml")
-    half = _objectives(
-        tmp_path / "half-drive-damping", {"drive_damping": simulation["drive_damping"] / 2}, "config.yaml"
-    )
-    moved = {name: half[name] / base[name] - 1 for name in base}
-    report = ", ".join(f"{name} {value:+.2%}" for name, value in moved.items())
-    assert all(abs(v) < 0.05 for v in moved.values()), f"half-drive-damping: {report} (baseline {base})"
-
-
-@pytest.mark.slow
-def test_thesis_campaign_matches_the_runs_without_mass_scaling(tmp_path, baseline, request):
-    if "slow" not in (request.config.getoption("markexpr") or ""):
-        pytest.skip("about 4 min on the real solver: run with -m slow")
-    reference = _objectives(tmp_path / "no-mass-scaling", {"dt": 0.0})
-    moved = {name: baseline[name] / value - 1 for name, value in reference.items()}
-    report = ", ".join(f"{name} {value:+.2%}" for name, value in moved.items())
-    assert all(abs(v) < 0.05 for v in moved.values()), f"campaign against no mass scaling: {report}"

@@ -40,6 +40,21 @@ DEFAULT_COMPONENT = {
     "algorithm": {"population": 10, "evaluations": 40, "seed": 1},
 }
 
+#: The real rates, the stable step, 0.3 s of settling and 75 1/s of drive damping; the
+#: objectives measured after the ramp (a fifth of each drive).
+TINY_WHEEL_POLICY = {
+    "maneuver": {"dt": 0.0, "compression": 1.0, "settle_time": 0.3, "ramp": 0.1, "startup": 0.0, "drive_damping": 75.0},
+    "obstacle": {
+        "dt": 0.0,
+        "compression": 1.0,
+        "settle_time": 0.3,
+        "ramp": 0.4,
+        "startup": 0.0,
+        "drive_damping": 75.0,
+        "drive_time": 2.0,
+    },
+}
+
 
 def _check_campaign(folder: Path, campaign: str, component: dict) -> None:
     base = folder / "results" / campaign / "component"
@@ -82,10 +97,14 @@ def _check_campaign(folder: Path, campaign: str, component: dict) -> None:
 
 
 def test_small_campaign_on_wheelsim(tmp_path):
+    """A tiny wheel (2 x 16 x 2, no band) at the real rates (``TINY_WHEEL_POLICY``): a
+    16-sided wheel rolled 4 times faster bounces on its corners (the ground carried 0.23 to
+    0.62 of the load over the manoeuvre's measured part, runs the solver rightly refuses)."""
     component = {
         "evaluator": "wheelsim",
         "solver": str(SOLVER),
         "mesh": {"radial": 2, "circumferential": 16, "axial": 2},
+        "quasi_static": TINY_WHEEL_POLICY,
         "algorithm": {"population": 6, "evaluations": 12, "seed": 4},
     }
     folder = make_workflow(tmp_path / "wf", {"campaign": "small", "component": component})

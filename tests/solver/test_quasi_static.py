@@ -76,6 +76,10 @@ def _sensitivity(wheelsim, folder, size, scenario):
         "double-penalty": ({}, f", PENALTY={2 * base['penalty']:.17g}"),
         "half-drive-damping": (dict(drive_damping=damping / 2), ""),
     }
+    # A device the policy does not use has nothing to perturb: the real rates (compression
+    # 1) are the scenario itself, and a run at half of them another scenario.
+    if k == 1.0:
+        del jobs["half-compression"]
 
     def run(name):
         changes, ground = jobs[name]
@@ -109,7 +113,7 @@ def _cases():
 def test_objective_is_quasi_static(wheelsim, tmp_path_factory, size, scenario, objective):
     folder = tmp_path_factory.getbasetemp() / f"quasi_static_{size}_{scenario}"
     base, changes = _sensitivity(wheelsim, folder, size, scenario)
-    moved = {name: changes[(name, objective)] for name in VARIANTS}
+    moved = {name: changes[(name, objective)] for name in VARIANTS if (name, objective) in changes}
     report = ", ".join(f"{name} {value:+.2%}" for name, value in moved.items())
     assert all(abs(v) < 0.05 for v in moved.values()), (
         f"{size} wheel, {scenario}: {objective} (baseline {base[objective]:.4e}) moved by 5 % or more: {report}"

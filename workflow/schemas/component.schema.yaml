@@ -233,10 +233,12 @@ properties:
         type: object
         $ref: "#/$defs/quasi_static"
         description: >
-          Policy of the step run: compressed half as much as the manoeuvre and with less
-          mass scaling, because the twist peak when the wheel meets the step is a short
-          transient that compression 4 inflated and mass scaling damped.
-        default: {dt: 4.0e-5, compression: 2.0, settle_time: 0.05, ramp: 0.1, startup: 0.15, drive_damping: 300.0, drive_time: 0.5}
+          Policy of the step run: the real rates (no compression) and less mass scaling
+          than the manoeuvre. On the campaign's cylindrical axes the twist follows the hub
+          torque through the meeting with the step, which is not quasi-static: on the
+          thesis wheel (MT design) compression 2 put the maximum torsion 11.4 % above the
+          real rates' (compression 4 inflated it further, mass scaling damped it).
+        default: {dt: 4.0e-5, compression: 1.0, settle_time: 0.05, ramp: 0.1, startup: 0.15, drive_damping: 300.0, drive_time: 0.5}
   simulation:
     type: object
     additionalProperties: false
