@@ -28,17 +28,20 @@ def test_frames_are_written_and_readable(tmp_path):
         {
             "mesh": {"radial": 2, "circumferential": 24, "axial": 2},
             "tread_band": {"enabled": False},
-            "simulation": {"settle_time": 0.05},
-            "scenarios": {
+            # 1 cm of drive at the real rates after 0.05 s of settling
+            "quasi_static": {
                 "maneuver": {
-                    "load": 490.5,
-                    "omega": 0.29,
-                    "vx": 0.0,
-                    "vy": 0.3,
-                    "mu": 0.3,
-                    "obstacle_height": 0.0,
-                    "drive_distance": 0.01,
+                    "dt": 0.0,
+                    "compression": 1.0,
+                    "settle_time": 0.05,
+                    "ramp": 0.2 * 0.01 / 0.3,
+                    "startup": 0.0,
+                    "drive_damping": 75.0,
+                    "drive_time": 0.01 / 0.3,
                 }
+            },
+            "scenarios": {
+                "maneuver": {"load": 490.5, "omega": 0.29, "vx": 0.0, "vy": 0.3, "mu": 0.3, "obstacle_height": 0.0}
             },
         }
     )

@@ -57,15 +57,20 @@ KINDS = ("snakemake", "solver", "group")
 def default_like_config(full: bool = False, campaign: str = "kills") -> dict:
     """The default campaign's component block (solver by its absolute path).
 
-    Unless ``full``, on a coarser mesh (2 x 16 x 2 elements instead of 3 x 32 x 3) and
+    Unless ``full``, on a coarser mesh (2 x 16 x 2 elements instead of 2 x 96 x 4) and
     with 30 evaluations instead of 40: the same evaluator, scenarios, population, seed and
-    workflow, at a quarter of the solver time, so that twenty kills fit a test run.
+    workflow, at a fraction of the solver time, so that twenty kills fit a test run. The
+    coarse wheel drives at the real rates with 0.3 s of settling and 75 1/s of drive
+    damping, the objectives from the end of the ramp: a 16-sided wheel rolled 4 times
+    faster bounces on its corners, runs the solver refuses as untrusted.
     """
     default = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     component = {**default["component"], "solver": str(SOLVER)}
     if not full:
         component["mesh"] = {"radial": 2, "circumferential": 16, "axial": 2}
         component["algorithm"] = {**component["algorithm"], "evaluations": 30}
+        coarse = {"dt": 0.0, "compression": 1.0, "settle_time": 0.3, "startup": 0.0, "drive_damping": 75.0}
+        component["quasi_static"] = {"maneuver": {**coarse, "ramp": 0.1}, "obstacle": {**coarse, "ramp": 0.1}}
     return {"campaign": campaign, "component": component}
 
 

@@ -32,10 +32,16 @@ from lunarwheel.component.settings import component_settings
 ROOT = Path(__file__).resolve().parents[2]
 SOLVER = ROOT / "solver" / "build" / "wheelsim"
 BIN = Path(sys.executable).parent
-# The default campaign's settings on a coarser mesh: the comparison is exact at any mesh.
+# The default campaign's settings on a coarser mesh (the comparison is exact at any mesh),
+# with the objectives at the real rates: a 24-sided wheel rolled 4 times faster bounces on
+# its corners (an untrusted run, which the solver refuses).
 COMPONENT = {
     "evaluator": "wheelsim",
     "mesh": {"radial": 2, "circumferential": 24, "axial": 2},
+    "quasi_static": {
+        "maneuver": {"dt": 0.0, "compression": 1.0, "settle_time": 0.3, "ramp": 0.1, "startup": 0.0, "drive_damping": 75.0},
+        "obstacle": {"dt": 0.0, "settle_time": 0.3, "drive_damping": 75.0},
+    },
     "tradeoffs": {"frames": 3},
 }
 

@@ -10,17 +10,31 @@ import json
 import pandas as pd
 
 GEOMETRY = {"D_w": 0.2, "b_w": 0.04, "D_h": 0.1, "ground_gap": 0.0001}
+#: 1 cm of drive in each scenario (0.033 s at 0.3 m/s, 0.1 s at 0.1 m/s of real drive),
+#: compressed 2 times, after 0.08 s of settling; the objectives from the end of the ramp.
 COMPONENT = {
-    "simulation": {"settle_time": 0.08, "time_compression": 2.0, "history_points": 50},
+    "simulation": {"history_points": 50},
+    "quasi_static": {
+        name: {
+            "dt": 0.0,
+            "compression": 2.0,
+            "settle_time": 0.08,
+            "ramp": 0.2 * drive,
+            "startup": 0.0,
+            "drive_damping": 75.0,
+            "drive_time": drive,
+        }
+        for name, drive in (("maneuver", 0.01 / 0.3), ("obstacle", 0.01 / 0.1))
+    },
     "scenarios": {
-        "maneuver": {"load": 10.0, "omega": 0.29, "vy": 0.3, "drive_distance": 0.01},
+        "maneuver": {"load": 10.0, "omega": 0.29, "vy": 0.3},
         "obstacle": {
             "load": 10.0,
             "omega": 0.29,
             "vx": 0.1,
-            "drive_distance": 0.01,
             "obstacle_height": 0.005,
             "obstacle_edge_radius": 0.002,
+            "obstacle_clearance": 0.01,
         },
     },
 }
