@@ -63,7 +63,9 @@ def main(argv=None) -> int:
         settings = component_settings({**section, "mesh": mesh})
         start = time.perf_counter()
         label = "x".join(str(mesh[k]) for k in ("radial", "circumferential", "axial"))
-        result = evaluate_wheel(settings, physical, ["maneuver", "obstacle"], Path(args.out) / label, args.solver, frames=0)
+        result = evaluate_wheel(
+            settings, physical, ["maneuver", "obstacle"], Path(args.out) / label, args.solver, frames=0
+        )
         rows.append(
             {
                 "factor": factor,
@@ -87,9 +89,13 @@ def main(argv=None) -> int:
         for name in OBJECTIVES:
             a, b = before[name], after[name]
             changes.append("-" if a is None or b is None else f"{b / a - 1:+.2%}")
-        print(f"  x{before['factor']:g} -> x{after['factor']:g}: lateral {changes[0]}, area {changes[1]}, torsion {changes[2]}")
+        print(
+            f"  x{before['factor']:g} -> x{after['factor']:g}: lateral {changes[0]}, area {changes[1]}, torsion {changes[2]}"
+        )
     if args.json:
-        Path(args.json).write_text(json.dumps({"design": args.design, "config": args.config, "rows": rows}, indent=1) + "\n")
+        Path(args.json).write_text(
+            json.dumps({"design": args.design, "config": args.config, "rows": rows}, indent=1) + "\n"
+        )
     return 0
 
 

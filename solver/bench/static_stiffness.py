@@ -30,7 +30,13 @@ P = E lambda (lambda^2 - 1) / 2 (uniaxial stress, nominal stress P on the refere
 
 Usage::
 
-    nice -n 10 .venv/bin/python solver/bench/static_stiffness.py [--mesh 2 86 10] [--fine 8 172 20] [--block]
+    nice -n 10 .venv/bin/python solver/bench/static_stiffness.py [--mesh 2 86 10] [--fine 6 172 20] \
+        [--block] [--press] [--patch 185.6 90.7]
+
+``--patch F T`` loads the banded wheel's contact patch (hub clamped) by F along the axle
+and T / r_o forward, in both solvers; ``--press`` pushes the bare core's hub onto a
+frictionless rigid ground by 1, 2 and 3 mm, in wheelsim and in CalculiX with and without
+NLGEOM.
 """
 
 from __future__ import annotations
@@ -154,7 +160,7 @@ def wheelsim_stiffness(kind, divisions, constants, workdir, solver=WHEELSIM, den
     lines = [
         "*INCLUDE, INPUT=mesh.inp",
         "*MATERIAL, NAME=CORE, TYPE=ORTHOTROPIC",
-        ", ".join(_num(v) for v in [*(c[k] for k in ("E1", "E2", "E3", "G12", "G23", "G31", "nu12", "nu23", "nu31")), density]),
+        _ws_material(c, density),
         f"*SOLID SECTION, ELSET=CORE, MATERIAL=CORE, AXES=CYLINDRICAL, AXIS_X=0.0, AXIS_Z={_num(centre[2])}",
         "*BOUNDARY, NSET=HUB, DOFS=123",
     ]
@@ -166,7 +172,9 @@ def wheelsim_stiffness(kind, divisions, constants, workdir, solver=WHEELSIM, den
         ]
     else:
         for n, un in zip(tread, u, strict=True):
-            lines += [f"*BOUNDARY, NSET=N{n + 1}, DOFS={a + 1}, VALUE={_num(un[a])}, RAMP={_num(ramp)}" for a in range(3)]
+            lines += [
+                f"*BOUNDARY, NSET=N{n + 1}, DOFS={a + 1}, VALUE={_num(un[a])}, RAMP={_num(ramp)}" for a in range(3)
+            ]
     lines += [
         f"*CONTROL, SETTLE_TIME={_num(total)}, DRIVE_TIME=0.0, DAMPING={_num(damping)}",
         f"*OUTPUT, HISTORY_DT={_num(total / 10)}, NODES=YES",
@@ -188,6 +196,12 @@ def ccx_available() -> bool:
     return shutil.which("ccx") is not None
 
 
+def _ws_material(constants, density) -> str:
+    """The data line of wheelsim's orthotropic ``*MATERIAL`` (solver/DECK.md order)."""
+    names = ("E1", "E2", "E3", "G12", "G23", "G31", "nu12", "nu23", "nu31")
+    return ", ".join(_num(v) for v in [*(constants[k] for k in names), density])
+
+
 def _ccx_material(constants) -> list[str]:
     c = constants
     nu13 = c["nu31"] * c["E1"] / c["E3"]  # Abaqus/CalculiX give nu_13; the deck gives nu_31
@@ -200,7 +214,9 @@ def _ccx_material(constants) -> list[str]:
 
 
 def _run_ccx(workdir: Path, job: str) -> str:
-    done = subprocess.run(["ccx", "-i", job], cwd=workdir, capture_output=True, text=True, env={**os.environ, "OMP_NUM_THREADS": "1"})
+    done = subprocess.run(
+        ["ccx", "-i", job], cwd=workdir, capture_output=True, text=True, env={**os.environ, "OMP_NUM_THREADS": "1"}
+    )
     if done.returncode != 0 or "Job finished" not in done.stdout:
         raise RuntimeError(f"ccx on {workdir / job}.inp: exit {done.returncode}: {done.stdout[-500:]}")
     return (workdir / f"{job}.dat").read_text()
@@ -236,7 +252,13 @@ def calculix_stiffness(kind, divisions, constants, workdir) -> float:
     lines = ["*INCLUDE, INPUT=mesh.inp", "*ORIENTATION, NAME=CYL, SYSTEM=CYLINDRICAL"]
     lines.append(", ".join(_num(v) for v in (*a, *b)))
     lines += _ccx_material(constants)
-    lines += ["*SOLID SECTION, ELSET=CORE, MATERIAL=CORE, ORIENTATION=CYL", "*STEP", "*STATIC", "*BOUNDARY", "HUB, 1, 3"]
+    lines += [
+        "*SOLID SECTION, ELSET=CORE, MATERIAL=CORE, ORIENTATION=CYL",
+        "*STEP",
+        "*STATIC",
+        "*BOUNDARY",
+        "HUB, 1, 3",
+    ]
     u = _tread_motion(kind, points, tread, centre)
     for n, un in zip(tread, u, strict=True):
         # CalculiX reads at most 20 characters per number: 13 significant digits
@@ -346,7 +368,7 @@ def press_on_ground(
         lines = [
             "*INCLUDE, INPUT=mesh.inp",
             "*MATERIAL, NAME=CORE, TYPE=ORTHOTROPIC",
-            ", ".join(_num(v) for v in [*(c[k] for k in ("E1", "E2", "E3", "G12", "G23", "G31", "nu12", "nu23", "nu31")), density]),
+            _ws_material(c, density),
             f"*SOLID SECTION, ELSET=CORE, MATERIAL=CORE, AXES=CYLINDRICAL, AXIS_X=0.0, AXIS_Z={_num(centre[2])}",
             "*BOUNDARY, NSET=HUB, DOFS=12",
             f"*BOUNDARY, NSET=HUB, DOFS=3, VALUE={_num(-(gap + d))}, RAMP={_num(ramp)}",
@@ -364,10 +386,16 @@ def press_on_ground(
     if not ccx_available():
         return out
     # CalculiX: a stiff ground block under the patch, its top face the master surface
-    ground = np.array([[x, y, z] for z in (-0.05, 0.0) for y in (-0.2, 0.2) for x in (-0.15, 0.15)])[[0, 1, 3, 2, 4, 5, 7, 6]]
+    ground = np.array([[x, y, z] for z in (-0.05, 0.0) for y in (-0.2, 0.2) for x in (-0.15, 0.15)])[
+        [0, 1, 3, 2, 4, 5, 7, 6]
+    ]
     first = len(points)
     text = _mesh_text(np.vstack([points, ground]), hexes, {"HUB": hub, "LOW": low, "GBOT": first + np.arange(4)})
-    text += f"*ELEMENT, TYPE=C3D8, ELSET=GROUND\n{len(hexes) + 1}, " + ", ".join(str(first + i + 1) for i in range(8)) + "\n"
+    text += (
+        f"*ELEMENT, TYPE=C3D8, ELSET=GROUND\n{len(hexes) + 1}, "
+        + ", ".join(str(first + i + 1) for i in range(8))
+        + "\n"
+    )
     (workdir / "ground_mesh.inp").write_text(text)
     a, b = centre, centre + np.array([0.0, 1.0, 0.0])
     # slave surface: the outer faces (S5: nodes 3, 7, 8, 4) of the outermost hexahedra near
@@ -439,7 +467,11 @@ def _patch_deflections(points, bottom, centre, u) -> dict:
     rel = points[bottom] - centre
     # turn about +y of each node: (rel x u)_y / |rel|^2 in the x-z plane
     turn = (rel[:, 2] * u[:, 0] - rel[:, 0] * u[:, 2]) / (rel[:, 0] ** 2 + rel[:, 2] ** 2)
-    return {"patch_nodes": len(bottom), "lateral_deflection": float(u[:, 1].mean()), "torsional_deflection": float(turn.mean())}
+    return {
+        "patch_nodes": len(bottom),
+        "lateral_deflection": float(u[:, 1].mean()),
+        "torsional_deflection": float(turn.mean()),
+    }
 
 
 def calculix_patch_response(divisions, constants, workdir, lateral_force, torque, band=0.0005, patch=0.023) -> dict:
@@ -463,7 +495,13 @@ def calculix_patch_response(divisions, constants, workdir, lateral_force, torque
         "*SOLID SECTION, ELSET=CORE, MATERIAL=CORE, ORIENTATION=CYL",
     ]
     if band > 0:
-        lines += ["*MATERIAL, NAME=STEEL", "*ELASTIC", "2e11, 0.3", "*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL", _num(band)]
+        lines += [
+            "*MATERIAL, NAME=STEEL",
+            "*ELASTIC",
+            "2e11, 0.3",
+            "*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL",
+            _num(band),
+        ]
     n = len(bottom)
     ro = GEOMETRY["D_w"] / 2
     lines += ["*STEP", "*STATIC", "*BOUNDARY", "HUB, 1, 3", "*CLOAD"]
@@ -495,11 +533,15 @@ def wheelsim_patch_response(
     lines = [
         "*INCLUDE, INPUT=mesh.inp",
         "*MATERIAL, NAME=CORE, TYPE=ORTHOTROPIC",
-        ", ".join(_num(v) for v in [*(c[k] for k in ("E1", "E2", "E3", "G12", "G23", "G31", "nu12", "nu23", "nu31")), density]),
+        _ws_material(c, density),
         f"*SOLID SECTION, ELSET=CORE, MATERIAL=CORE, AXES=CYLINDRICAL, AXIS_X=0.0, AXIS_Z={_num(centre[2])}",
     ]
     if band > 0:
-        lines += ["*MATERIAL, NAME=STEEL, TYPE=ISOTROPIC", "2e11, 0.3, 7850.0", f"*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL, THICKNESS={_num(band)}"]
+        lines += [
+            "*MATERIAL, NAME=STEEL, TYPE=ISOTROPIC",
+            "2e11, 0.3, 7850.0",
+            f"*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL, THICKNESS={_num(band)}",
+        ]
     lines += [
         "*BOUNDARY, NSET=HUB, DOFS=123",
         f"*CLOAD, NSET=PATCH, DOF=2, FORCE={_num(lateral_force / n)}, RAMP={_num(ramp)}",
@@ -524,6 +566,9 @@ def main(argv=None) -> int:
     parser.add_argument("--design", default="MT", help="Table 6-4 design (default MT)")
     parser.add_argument("--block", action="store_true", help="also the block at 5 %% compression")
     parser.add_argument("--press", action="store_true", help="also the hub pressed onto the ground")
+    parser.add_argument(
+        "--patch", type=float, nargs=2, metavar=("FORCE", "TORQUE"), help="also the banded wheel's loaded patch"
+    )
     parser.add_argument("--keep", help="keep the run folders here")
     args = parser.parse_args(argv)
     constants = mt_constants(args.design)
@@ -550,6 +595,15 @@ def main(argv=None) -> int:
             f"{block['st_venant_kirchhoff_closed_form']:.5f}"
             + (f", CalculiX NLGEOM {block['calculix_nlgeom']:.5f}" if "calculix_nlgeom" in block else "")
         )
+    if args.patch:
+        ws = wheelsim_patch_response(args.mesh, constants, folder / "ws_patch", *args.patch)
+        line = f"patch loaded by {args.patch[0]:g} N lateral, {args.patch[1]:g} N m: wheelsim lateral " + (
+            f"{ws['lateral_deflection']:.5g} m, turn {ws['torsional_deflection']:.5g} rad"
+        )
+        if ccx_available():
+            cx = calculix_patch_response(args.mesh, constants, folder / "ccx_patch", *args.patch)
+            line += f" | CalculiX lateral {cx['lateral_deflection']:.5g} m, turn {cx['torsional_deflection']:.5g} rad"
+        print(line, flush=True)
     if args.press:
         press = press_on_ground(args.mesh, constants, folder / "press")
         for i, d in enumerate(press["sink"]):

@@ -163,8 +163,10 @@ def main(argv=None) -> int:
         "designs": {},
         "variants": {},
     }
-    print(f"{'design':6} {'mass kg':>8} {'lateral mm':>11} {'thesis':>7} {'area m^2':>9} {'thesis':>7} "
-          f"{'torsion deg':>11} {'thesis':>7}  status")
+    print(
+        f"{'design':6} {'mass kg':>8} {'lateral mm':>11} {'thesis':>7} {'area m^2':>9} {'thesis':>7} "
+        f"{'torsion deg':>11} {'thesis':>7}  status"
+    )
     for name in args.designs:
         physical = {key: float(table.loc[name, key]) for key in MATERIAL_KEYS}
         start = time.perf_counter()

@@ -5,10 +5,10 @@ hub nodes clamped, tread nodes moved rigidly (``solver/bench/static_stiffness.py
 
 - torsion: the plane field of the orthotropic annulus is exact (the free side faces carry
   no stress), K_T = 4 pi b G_rt / (r_i^-2 - r_o^-2); wheelsim within 1.5 % of it and of
-  CalculiX's C3D8I on the same mesh (measured on 2 x 48 x 4: see the asserts' messages;
-  thesis-size 2 x 86 x 10: -0.07 % and -1.09 %);
-- lateral: wheelsim within 1 % of CalculiX (thesis-size: +0.42 %) and below the antiplane
-  field's upper bound K_L = 2 pi b G_ry / ln(r_o / r_i);
+  CalculiX's C3D8I on the same mesh (measured on this test's 2 x 48 x 4 mesh: -0.24 % and
+  -0.79 %; thesis-size 2 x 86 x 10: -0.07 % and -1.09 %);
+- lateral: wheelsim within 1 % of CalculiX (measured +0.33 %; thesis-size +0.42 %) and below
+  the antiplane field's upper bound K_L = 2 pi b G_ry / ln(r_o / r_i) (36 % below it here);
 - one cube compressed uniaxially by 5 %: wheelsim's nominal stress is E (lambda - 1) (a
   corotational law linear in the stretch) to 1e-4, CalculiX NLGEOM's E lambda (lambda^2 - 1) / 2
   (St Venant-Kirchhoff) to 1e-4, so wheelsim is 8.0 % stiffer there.
@@ -27,7 +27,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "solver" / "bench")
 import static_stiffness as st  # noqa: E402
 
 MESH = (2, 48, 4)
-needs_ccx = pytest.mark.skipif(not st.ccx_available(), reason="CalculiX ccx not installed (apt-get install calculix-ccx)")
+needs_ccx = pytest.mark.skipif(
+    not st.ccx_available(), reason="CalculiX ccx not installed (apt-get install calculix-ccx)"
+)
 
 
 @pytest.fixture(scope="module")
