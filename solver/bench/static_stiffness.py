@@ -440,10 +440,14 @@ def press_on_ground(
             ]
         (workdir / f"{job}.inp").write_text("\n".join(lines) + "\n")
         dat = _run_ccx(workdir, job)
-        totals = []
+        # one total per increment; each step (one sink) lasts 1.0, so a step ends at time k
+        ends = {}
         for block in dat.split("total force (fx,fy,fz)")[1:]:
-            numbers = [line.split() for line in block.splitlines()[1:] if line.strip()]
-            totals.append(-float(numbers[0][2]))
+            lines_ = block.splitlines()
+            time_ = float(lines_[0].split("time")[-1])
+            numbers = next(line.split() for line in lines_[1:] if line.strip())
+            ends[round(time_, 9)] = -float(numbers[2])
+        totals = [ends[float(k)] for k in range(1, len(sink) + 1)]
         out["calculix_nlgeom" if nlgeom else "calculix_linear"] = totals
     return out
 
@@ -469,12 +473,15 @@ def _patch_deflections(points, bottom, centre, u) -> dict:
     turn = (rel[:, 2] * u[:, 0] - rel[:, 0] * u[:, 2]) / (rel[:, 0] ** 2 + rel[:, 2] ** 2)
     return {
         "patch_nodes": len(bottom),
+        "vertical_deflection": float(u[:, 2].mean()),
         "lateral_deflection": float(u[:, 1].mean()),
         "torsional_deflection": float(turn.mean()),
     }
 
 
-def calculix_patch_response(divisions, constants, workdir, lateral_force, torque, band=0.0005, patch=0.023) -> dict:
+def calculix_patch_response(
+    divisions, constants, workdir, lateral_force, torque, band=0.0005, patch=0.023, vertical_force=0.0
+) -> dict:
     """The wheel's hub clamped and its contact patch loaded, in CalculiX (linear static):
     ``lateral_force`` (N, along the axle) and the force ``torque`` / r_o (N, forward) spread
     evenly over the tread nodes within ``patch`` (m) of the bottom line; the core as above
@@ -506,6 +513,7 @@ def calculix_patch_response(divisions, constants, workdir, lateral_force, torque
     ro = GEOMETRY["D_w"] / 2
     lines += ["*STEP", "*STATIC", "*BOUNDARY", "HUB, 1, 3", "*CLOAD"]
     lines += [f"PATCH, 2, {lateral_force / n:.12e}", f"PATCH, 1, {torque / ro / n:.12e}"]
+    lines += [f"PATCH, 3, {vertical_force / n:.12e}"]
     lines += ["*NODE PRINT, NSET=PATCH", "U", "*END STEP"]
     (workdir / "patch.inp").write_text("\n".join(lines) + "\n")
     table = _dat_block(_run_ccx(workdir, "patch"), "displacements (vx,vy,vz)")
@@ -515,7 +523,16 @@ def calculix_patch_response(divisions, constants, workdir, lateral_force, torque
 
 
 def wheelsim_patch_response(
-    divisions, constants, workdir, lateral_force, torque, band=0.0005, patch=0.023, solver=WHEELSIM, density=1000.0
+    divisions,
+    constants,
+    workdir,
+    lateral_force,
+    torque,
+    band=0.0005,
+    patch=0.023,
+    solver=WHEELSIM,
+    density=1000.0,
+    vertical_force=0.0,
 ) -> dict:
     """:func:`calculix_patch_response` in wheelsim, run to rest. The band is mass-scaled
     conventionally to a step of 5e-5 s (a static answer does not see the mass), which slows
@@ -546,6 +563,7 @@ def wheelsim_patch_response(
         "*BOUNDARY, NSET=HUB, DOFS=123",
         f"*CLOAD, NSET=PATCH, DOF=2, FORCE={_num(lateral_force / n)}, RAMP={_num(ramp)}",
         f"*CLOAD, NSET=PATCH, DOF=1, FORCE={_num(torque / ro / n)}, RAMP={_num(ramp)}",
+        f"*CLOAD, NSET=PATCH, DOF=3, FORCE={_num(vertical_force / n)}, RAMP={_num(ramp)}",
         f"*CONTROL, SETTLE_TIME={_num(total)}, DRIVE_TIME=0.0, DAMPING={_num(damping)}, DT=5e-5, "
         "MASS_SCALING=CONVENTIONAL, MAX_ADDED_MASS=1e6",
         f"*OUTPUT, HISTORY_DT={_num(total / 10)}, NODES=YES",

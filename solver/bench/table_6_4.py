@@ -133,6 +133,78 @@ def peak_strains(settings, physical, out, solver) -> dict:
     return peaks
 
 
+def drive_loads(folder) -> dict:
+    """The MT runs' loads over their measured parts: the manoeuvre's mean lateral hub force
+    (N) and the obstacle's peak hub torque (N m), from ``history.csv`` and ``summary.json``."""
+    import pandas as pd
+
+    loads = {}
+    for scenario, column, how in (("maneuver", "hub_fy", "mean"), ("obstacle", "hub_torque", "peak")):
+        history = pd.read_csv(Path(folder) / scenario / "history.csv")
+        start = json.loads((Path(folder) / scenario / "summary.json").read_text())["objective_start"]
+        drive = history[history["phase"] == 1]
+        settle_end = history.loc[history["phase"] == 0, "time"].max()
+        measured = drive.loc[drive["time"] >= settle_end + start, column].abs()
+        loads[scenario] = float(measured.mean() if how == "mean" else measured.max())
+    return {"lateral_force": loads["maneuver"], "torque": loads["obstacle"]}
+
+
+def independent_evidence(settings, folder) -> dict:
+    """Static stiffness of the MT wheel in wheelsim, CalculiX and closed form
+    (``static_stiffness.py``), and its banded patch under the MT runs' own loads."""
+    sys.path.insert(0, str(Path(__file__).parent))
+    import static_stiffness as st
+
+    constants = st.mt_constants("MT")
+    mesh = [settings["mesh"][k] for k in ("radial", "circumferential", "axial")]
+    work = Path(folder) / "evidence"
+    hand = st.hand_stiffness(constants)
+    evidence = {"mesh": mesh, "hand_K_T_exact": hand["K_T"], "hand_K_L_upper_bound": hand["K_L"]}
+    for kind, key in (("torsion", "K_T"), ("lateral", "K_L")):
+        evidence[f"wheelsim_{key}"] = st.wheelsim_stiffness(kind, mesh, constants, work / f"ws_{kind}")
+        if st.ccx_available():
+            evidence[f"calculix_{key}"] = st.calculix_stiffness(kind, mesh, constants, work / f"ccx_{kind}")
+    loads = drive_loads(Path(folder) / "MT")
+    evidence["patch_loads"] = loads
+    band = settings["tread_band"]["thickness"] if settings["tread_band"]["enabled"] else 0.0
+    evidence["wheelsim_patch"] = st.wheelsim_patch_response(
+        mesh, constants, work / "ws_patch", loads["lateral_force"], loads["torque"], band=band
+    )
+    if st.ccx_available():
+        evidence["calculix_patch"] = st.calculix_patch_response(
+            mesh, constants, work / "ccx_patch", loads["lateral_force"], loads["torque"], band=band
+        )
+    return evidence
+
+
+def reading(record: dict) -> str | None:
+    """The one-paragraph reading the report shows, from the record's own numbers."""
+    try:
+        mt, ev = record["designs"]["MT"], record["evidence"]
+        earth = record["variants"]["earth_gravity"]
+        cx_patch = ev["calculix_patch"]
+    except KeyError:
+        return None
+    k_lat = ev["patch_loads"]["lateral_force"] / cx_patch["lateral_deflection"]
+    needed = FIG_6_4["MT"]["max_lateral_deflection"] * k_lat
+    return (
+        "For the wheel that thesis Tables 6-1 and 6-4 define, the project's objectives are the right ones: the "
+        f"MT core's static torsional stiffness is {ev['wheelsim_K_T']:.4g} N m/rad in wheelsim, "
+        f"{ev['calculix_K_T']:.4g} in CalculiX and {ev['hand_K_T_exact']:.4g} by the exact closed form of the "
+        f"orthotropic annulus; its lateral stiffness {ev['wheelsim_K_L']:.4g} N/m against CalculiX's "
+        f"{ev['calculix_K_L']:.4g}; the banded wheel's patch under the MT runs' loads "
+        f"({ev['patch_loads']['lateral_force']:.1f} N, {ev['patch_loads']['torque']:.1f} N m) deflects "
+        f"{ev['wheelsim_patch']['lateral_deflection'] * 1e3:.3f} mm in wheelsim and "
+        f"{cx_patch['lateral_deflection'] * 1e3:.3f} mm in CalculiX. With these moduli the thesis's 1.7 cm of "
+        f"lateral deflection for MT would need {needed / 1e3:.1f} kN across the patch, where friction caps it near "
+        f"0.3 times the load on the ground; ours is {mt['max_lateral_deflection'] * 1e3:.3f} mm. Gravity 9.81 "
+        f"instead of 1.62 m/s^2 on the 89 kg core brings the MT torsion to {earth['max_torsional_deflection_deg']:.3f}"
+        f" deg (thesis 0.06) but the lateral deflection only to {earth['max_lateral_deflection'] * 1e3:.2f} mm. The "
+        "thesis's magnitudes rest on something its text does not state (another unit of the moduli, another load "
+        "or another measure of the deflections); the soft designs (ML, TO-1..3) reach its centimetres."
+    )
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--config", default=str(REPO / "config" / "thesis.yaml"))
@@ -143,6 +215,9 @@ def main(argv=None) -> int:
     parser.add_argument("--strains", nargs="*", default=[], help="designs whose peak strains to measure")
     parser.add_argument("--no-variants", action="store_true", help="skip the MT variants")
     parser.add_argument("--record", help="write the compact record (JSON) here")
+    parser.add_argument(
+        "--evidence", action="store_true", help="also the static stiffness evidence (needs the MT runs in --out)"
+    )
     args = parser.parse_args(argv)
 
     section = load_config(args.config)["component"]
@@ -193,6 +268,9 @@ def main(argv=None) -> int:
         physical = {key: float(table.loc[name, key]) for key in MATERIAL_KEYS}
         record["peak_strains"][name] = peaks = peak_strains(settings, physical, out / f"{name}_strains", args.solver)
         print(f"{name} peak strains: " + ", ".join(f"{s}: {v}" for s, v in peaks.items()), flush=True)
+    if args.evidence:
+        record["evidence"] = independent_evidence(settings, out)
+        print("evidence: " + json.dumps(record["evidence"]), flush=True)
     if args.record:
         path = Path(args.record)
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -201,6 +279,7 @@ def main(argv=None) -> int:
             for key in ("designs", "variants", "peak_strains"):
                 record[key] = {**old.get(key, {}), **record[key]}
             record = {**{k: v for k, v in old.items() if k not in record}, **record}
+        record["reading"] = reading(record)
         path.write_text(json.dumps(record, indent=1, sort_keys=False) + "\n")
     return 0
 
