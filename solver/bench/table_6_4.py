@@ -201,7 +201,8 @@ def reading(record: dict) -> str | None:
         f"instead of 1.62 m/s^2 on the 89 kg core brings the MT torsion to {earth['max_torsional_deflection_deg']:.3f}"
         f" deg (thesis 0.06) but the lateral deflection only to {earth['max_lateral_deflection'] * 1e3:.2f} mm. The "
         "thesis's magnitudes rest on something its text does not state (another unit of the moduli, another load "
-        "or another measure of the deflections); the soft designs (ML, TO-1..3) reach its centimetres."
+        "or another measure of the deflections); the soft trade-offs (TO-1..3) reach its centimetres, at strains "
+        "beyond the solver's law (solver/DECK.md)."
     )
 
 
