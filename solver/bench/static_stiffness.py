@@ -344,13 +344,35 @@ def block_compression(workdir, strain=0.05, young=1.0e6, poisson=0.3, density=10
 
 
 def press_on_ground(
-    divisions, constants, workdir, sink=(0.001, 0.002, 0.003), solver=WHEELSIM, density=1000.0, wheelsim=True
+    divisions,
+    constants,
+    workdir,
+    sink=(0.001, 0.002, 0.003),
+    solver=WHEELSIM,
+    density=1000.0,
+    wheelsim=True,
+    band=0.0,
 ):
     """The core's hub pushed down onto a frictionless rigid ground by each ``sink`` (m, beyond
     the ground gap): the hub's vertical force (N) in wheelsim (its corotational hexahedron,
     run to rest) and in CalculiX with NLGEOM (C3D8I, St Venant-Kirchhoff) and without it
-    (linear), both on a stiff penalty (node to surface, 1e10 Pa/m times the node's area)."""
+    (linear), both on a stiff penalty (1e10 Pa/m). ``band`` > 0: with the steel tread band
+    of that thickness on the core's outer nodes (wheelsim's band mass-scaled as in
+    :func:`wheelsim_patch_response`)."""
     points, hexes, hub, tread, centre = _mesh(divisions)
+    band_text, band_ws, band_ccx = "", [], []
+    if band > 0:
+        quads = build_wheel_mesh(GEOMETRY, *divisions, layers=1, band=True).cells[1].data
+        band_text = "*ELEMENT, TYPE=S4, ELSET=BAND\n" + "".join(
+            f"{len(hexes) + q + 1}, " + ", ".join(str(n + 1) for n in quad) + "\n" for q, quad in enumerate(quads)
+        )
+        band_ws = [
+            "*MATERIAL, NAME=STEEL, TYPE=ISOTROPIC",
+            "2e11, 0.3, 7850.0",
+            f"*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL, THICKNESS={_num(band)}",
+        ]
+        band_ccx = ["*MATERIAL, NAME=STEEL", "*ELASTIC", "2e11, 0.3", "*SHELL SECTION, ELSET=BAND, MATERIAL=STEEL"]
+        band_ccx.append(_num(band))
     low = tread[points[tread, 2] < 0.05]  # the tread nodes that can reach the ground
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
@@ -358,8 +380,12 @@ def press_on_ground(
     penalty = 1.0e10
     out = {"sink": list(sink), "wheelsim": [], "calculix_nlgeom": [], "calculix_linear": []}
     # wheelsim: hub nodes prescribed, tread nodes in contact with the plane z = 0
-    (workdir / "mesh.inp").write_text(_mesh_text(points, hexes, {"HUB": hub, "TREAD": tread}))
+    (workdir / "mesh.inp").write_text(_mesh_text(points, hexes, {"HUB": hub, "TREAD": tread}) + band_text)
     ramp, total, damping = _relaxation(constants, density, divisions)
+    scaling = ""
+    if band > 0:
+        ramp, total = 4 * ramp, 4 * total
+        scaling = ", DT=5e-5, MASS_SCALING=CONVENTIONAL, MAX_ADDED_MASS=1e6"
     c = constants
     for d in sink if wheelsim else ():
         run = workdir / f"ws_{d * 1e3:g}mm"
@@ -370,11 +396,13 @@ def press_on_ground(
             "*MATERIAL, NAME=CORE, TYPE=ORTHOTROPIC",
             _ws_material(c, density),
             f"*SOLID SECTION, ELSET=CORE, MATERIAL=CORE, AXES=CYLINDRICAL, AXIS_X=0.0, AXIS_Z={_num(centre[2])}",
+            *band_ws,
             "*BOUNDARY, NSET=HUB, DOFS=12",
             f"*BOUNDARY, NSET=HUB, DOFS=3, VALUE={_num(-(gap + d))}, RAMP={_num(ramp)}",
             f"*GROUND, Z=0.0, MU=0.0, PENALTY={_num(penalty)}",
             "*CONTACT, NSET=TREAD",
-            f"*CONTROL, SETTLE_TIME={_num(total)}, DRIVE_TIME=0.0, DAMPING={_num(damping)}, EQUILIBRIUM_CHECK=NO",
+            f"*CONTROL, SETTLE_TIME={_num(total)}, DRIVE_TIME=0.0, DAMPING={_num(damping)}, EQUILIBRIUM_CHECK=NO"
+            + scaling,
             f"*OUTPUT, HISTORY_DT={_num(total / 10)}, NODES=YES",
         ]
         (run / "deck.inp").write_text("\n".join(lines) + "\n")
@@ -391,10 +419,10 @@ def press_on_ground(
     ]
     first = len(points)
     text = _mesh_text(np.vstack([points, ground]), hexes, {"HUB": hub, "LOW": low, "GBOT": first + np.arange(4)})
+    text += band_text
+    ground_label = len(hexes) + (band_text.count("\n") - 1 if band_text else 0) + 1
     text += (
-        f"*ELEMENT, TYPE=C3D8, ELSET=GROUND\n{len(hexes) + 1}, "
-        + ", ".join(str(first + i + 1) for i in range(8))
-        + "\n"
+        f"*ELEMENT, TYPE=C3D8, ELSET=GROUND\n{ground_label}, " + ", ".join(str(first + i + 1) for i in range(8)) + "\n"
     )
     (workdir / "ground_mesh.inp").write_text(text)
     a, b = centre, centre + np.array([0.0, 1.0, 0.0])
@@ -414,8 +442,9 @@ def press_on_ground(
             "2e14, 0.0",
             "*SOLID SECTION, ELSET=CORE, MATERIAL=CORE, ORIENTATION=CYL",
             "*SOLID SECTION, ELSET=GROUND, MATERIAL=RIGID",
+            *band_ccx,
             "*SURFACE, NAME=SGROUND, TYPE=ELEMENT",
-            f"{len(hexes) + 1}, S2",
+            f"{ground_label}, S2",
             "*SURFACE, NAME=STREAD, TYPE=ELEMENT",
             *(f"{e + 1}, S5" for e in outer),
             "*CONTACT PAIR, INTERACTION=SI, TYPE=NODE TO SURFACE",
@@ -584,6 +613,7 @@ def main(argv=None) -> int:
     parser.add_argument("--design", default="MT", help="Table 6-4 design (default MT)")
     parser.add_argument("--block", action="store_true", help="also the block at 5 %% compression")
     parser.add_argument("--press", action="store_true", help="also the hub pressed onto the ground")
+    parser.add_argument("--press-band", type=float, default=0.0, help="band thickness (m) of the pressed wheel")
     parser.add_argument(
         "--patch", type=float, nargs=2, metavar=("FORCE", "TORQUE"), help="also the banded wheel's loaded patch"
     )
@@ -623,7 +653,7 @@ def main(argv=None) -> int:
             line += f" | CalculiX lateral {cx['lateral_deflection']:.5g} m, turn {cx['torsional_deflection']:.5g} rad"
         print(line, flush=True)
     if args.press:
-        press = press_on_ground(args.mesh, constants, folder / "press")
+        press = press_on_ground(args.mesh, constants, folder / "press", band=args.press_band)
         for i, d in enumerate(press["sink"]):
             line = f"pressed {d * 1e3:g} mm beyond the gap: hub force wheelsim {press['wheelsim'][i]:.5g} N"
             if press["calculix_nlgeom"]:
