@@ -104,4 +104,8 @@ def _fmt(value, factor=1.0):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except (RuntimeError, ValueError, OSError, KeyError) as exc:  # bad input or a failed tool: one line
+        print(f"mesh_convergence.py: {exc}", file=sys.stderr)
+        sys.exit(2)

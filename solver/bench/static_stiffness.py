@@ -669,4 +669,8 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except (RuntimeError, ValueError, OSError, KeyError) as exc:  # bad input or a failed tool: one line
+        print(f"static_stiffness.py: {exc}", file=sys.stderr)
+        sys.exit(2)

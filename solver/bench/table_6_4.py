@@ -226,6 +226,9 @@ def main(argv=None) -> int:
         section = {**section, "mesh": dict(zip(("radial", "circumferential", "axial"), args.mesh, strict=True))}
     settings = component_settings(section)
     table = thesis_tradeoffs().set_index("tradeoff")
+    unknown = [name for name in [*args.designs, *args.strains] if name not in table.index]
+    if unknown:
+        parser.error(f"unknown Table 6-4 design {unknown[0]!r} (known: {', '.join(table.index)})")
     out = Path(args.out)
     record = {
         "config": str(Path(args.config).resolve().relative_to(REPO)),
@@ -300,4 +303,8 @@ def _print_row(name, ours, thesis):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except (RuntimeError, ValueError, OSError, KeyError) as exc:  # bad input or a failed tool: one line
+        print(f"table_6_4.py: {exc}", file=sys.stderr)
+        sys.exit(2)
