@@ -235,6 +235,7 @@ def main(argv=None) -> int:
         "mesh": settings["mesh"],
         "tread_band": settings["tread_band"],
         "gravity": settings["simulation"]["gravity"],
+        "simulation": settings["simulation"],
         "base_density": settings["base_density"],
         "loads": {name: settings["scenarios"][name]["load"] for name in ("maneuver", "obstacle")},
         "thesis_fig_6_4": FIG_6_4,
