@@ -31,6 +31,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 import time
 from pathlib import Path
@@ -87,7 +88,13 @@ def run_design(settings, physical, out, solver, startup_measured=False) -> dict:
 
     def deck_from_start(*args, **kwargs):
         text = original(*args, **kwargs)
-        lines = [line + ", OBJECTIVE_START=0.0" if line.startswith("*OUTPUT") else line for line in text.splitlines()]
+        # the policy's own OBJECTIVE_START (ramp + startup) replaced by the drive's start
+        lines = [
+            re.sub(r", OBJECTIVE_START=[^,]*", "", line) + ", OBJECTIVE_START=0.0"
+            if line.startswith("*OUTPUT")
+            else line
+            for line in text.splitlines()
+        ]
         return "\n".join(lines) + "\n"
 
     deck_module.deck_text = deck_from_start
@@ -236,6 +243,7 @@ def main(argv=None) -> int:
         "tread_band": settings["tread_band"],
         "gravity": settings["simulation"]["gravity"],
         "simulation": settings["simulation"],
+        "quasi_static": settings["quasi_static"],
         "base_density": settings["base_density"],
         "loads": {name: settings["scenarios"][name]["load"] for name in ("maneuver", "obstacle")},
         "thesis_fig_6_4": FIG_6_4,

@@ -66,7 +66,9 @@ def test_each_scenario_deck_follows_its_own_policy():
     changed = component_settings({"quasi_static": {"maneuver": {"dt": 0.0, "settle_time": 0.1, "drive_damping": 75.0}}})
     physical = to_physical(np.full(10, 0.5), base["design_space"], 1)
     info = {"geometry": {"D_w": 0.61, "ground_gap": 0.0005}, "sha256": "ab" * 32}
-    assert deck_text(base, physical, "obstacle", "m.inp", info) == deck_text(changed, physical, "obstacle", "m.inp", info)
+    assert deck_text(base, physical, "obstacle", "m.inp", info) == deck_text(
+        changed, physical, "obstacle", "m.inp", info
+    )
     for settings in (base, changed):
         for name in ("maneuver", "obstacle"):
             policy = settings["quasi_static"][name]

@@ -40,9 +40,7 @@ pytestmark = [
 def _front_points(feasible: pd.DataFrame) -> np.ndarray:
     """Distinct objective vectors (all minimised: lateral, 1/area, torsion) of the
     non-dominated feasible designs."""
-    y = np.column_stack(
-        [feasible[OBJECTIVES[0]], 1.0 / feasible[OBJECTIVES[1]], feasible[OBJECTIVES[2]]]
-    ).astype(float)
+    y = np.column_stack([feasible[OBJECTIVES[0]], 1.0 / feasible[OBJECTIVES[1]], feasible[OBJECTIVES[2]]]).astype(float)
     y = np.unique(y, axis=0)
     dominated = [bool(np.any(np.all(y <= p, axis=1) & np.any(y < p, axis=1))) for p in y]
     return y[~np.array(dominated)]

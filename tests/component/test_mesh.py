@@ -94,8 +94,12 @@ def test_tied_band_has_its_own_nodes_on_the_core_surface():
     # the band's angles are the core's outer nodes' angles: every band node lies on a
     # straight edge between two core nodes of the same angle, i.e. on a core face
     core_outer = np.setdiff1d(np.unique(hexes), mesh.point_sets["HUB"])
-    core_outer = core_outer[np.isclose(np.hypot(mesh.points[core_outer, 0], mesh.points[core_outer, 2] - 0.3055), 0.305)]
-    angle = lambda idx: np.round(np.arctan2(mesh.points[idx, 0], 0.3055 - mesh.points[idx, 2]), 12)  # noqa: E731
+    core_outer = core_outer[
+        np.isclose(np.hypot(mesh.points[core_outer, 0], mesh.points[core_outer, 2] - 0.3055), 0.305)
+    ]
+    def angle(nodes):
+        return np.round(np.arctan2(mesh.points[nodes, 0], 0.3055 - mesh.points[nodes, 2]), 12)
+
     assert set(angle(band)) == set(angle(core_outer))
     assert set(np.round(mesh.points[band, 1], 12)) == set(np.round(np.linspace(-0.127, 0.127, 19), 12))
     assert len(mesh.cell_sets["CORE"][0]) == len(hexes) and len(mesh.cell_sets["BAND"][1]) == len(quads)

@@ -57,7 +57,9 @@ def test_partial_scenario_blocks_keep_their_own_defaults():
         {"scenarios": {"obstacle": {"load": 300.0, "vx": 0.1}, "maneuver": {"load": 300.0, "omega": 0.2}}}
     )
     obstacle, maneuver = settings["scenarios"]["obstacle"], settings["scenarios"]["maneuver"]
-    assert obstacle["load"] == 300.0 and obstacle["obstacle_height"] == 0.03 and obstacle["obstacle_clearance"] == 0.0291
+    assert (
+        obstacle["load"] == 300.0 and obstacle["obstacle_height"] == 0.03 and obstacle["obstacle_clearance"] == 0.0291
+    )
     assert maneuver["vy"] == 0.3 and maneuver["omega"] == 0.2 and maneuver["obstacle_height"] == 0.0
     physical = to_physical(np.full(10, 0.5), settings["design_space"], 1)
     info = {"geometry": dict(settings["geometry"]), "sha256": "0" * 64}
@@ -151,7 +153,11 @@ def test_every_object_default_is_inherited_by_a_partial_block(stage, path, defau
             "component.quasi_static.obstacle.dt",
             "component.simulation.max_steps",
         ),
-        ({"component": {"quasi_static": {"maneuver": {"dt": 1.0}}}}, "component.quasi_static.maneuver.dt", "MAX_ADDED_MASS"),
+        (
+            {"component": {"quasi_static": {"maneuver": {"dt": 1.0}}}},
+            "component.quasi_static.maneuver.dt",
+            "MAX_ADDED_MASS",
+        ),
         (
             {"system": {"prospecting": {"slopes_deg": [5.0]}}},
             "system.prospecting.slope_fractions",

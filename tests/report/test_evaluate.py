@@ -39,7 +39,14 @@ COMPONENT = {
     "evaluator": "wheelsim",
     "mesh": {"radial": 2, "circumferential": 24, "axial": 2},
     "quasi_static": {
-        "maneuver": {"dt": 0.0, "compression": 1.0, "settle_time": 0.3, "ramp": 0.1, "startup": 0.0, "drive_damping": 75.0},
+        "maneuver": {
+            "dt": 0.0,
+            "compression": 1.0,
+            "settle_time": 0.3,
+            "ramp": 0.1,
+            "startup": 0.0,
+            "drive_damping": 75.0,
+        },
         "obstacle": {"dt": 0.0, "settle_time": 0.3, "drive_damping": 75.0},
     },
     "tradeoffs": {"frames": 3},

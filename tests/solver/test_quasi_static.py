@@ -40,7 +40,11 @@ OBJECTIVES = {"maneuver": ["max_lateral_deflection"], "obstacle": ["rms_contact_
 MESHES = {
     "coarse": dict(mesh={"radial": 2, "circumferential": 48, "axial": 4}, tied_axial=None),
     "thesis": dict(
-        mesh={"radial": THESIS_MESH["n_radial"], "circumferential": THESIS_MESH["n_circ"], "axial": THESIS_MESH["n_axial"]},
+        mesh={
+            "radial": THESIS_MESH["n_radial"],
+            "circumferential": THESIS_MESH["n_circ"],
+            "axial": THESIS_MESH["n_axial"],
+        },
         tied_axial=THESIS_MESH["band_axial"],
     ),
 }

@@ -69,7 +69,11 @@ SOLVER_MAX_TIME = 1.0e6
 #: where the value is set now. The config's validation names the new place instead of
 #: calling the old key unknown.
 MOVED_KEYS = {
-    ("component", "simulation", name): f"component.quasi_static.maneuver.{new} and component.quasi_static.obstacle.{new}"
+    (
+        "component",
+        "simulation",
+        name,
+    ): f"component.quasi_static.maneuver.{new} and component.quasi_static.obstacle.{new}"
     for name, new in (
         ("dt", "dt"),
         ("time_compression", "compression"),

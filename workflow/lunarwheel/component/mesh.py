@@ -153,7 +153,9 @@ def build_wheel_mesh(
 
         jb, kb = np.meshgrid(np.arange(circumferential), np.arange(band_axial), indexing="ij")
         jb, kb = jb.ravel(), kb.ravel()
-        quads = np.column_stack([band_node(jb, kb), band_node(jb, kb + 1), band_node(jb + 1, kb + 1), band_node(jb + 1, kb)])
+        quads = np.column_stack(
+            [band_node(jb, kb), band_node(jb, kb + 1), band_node(jb + 1, kb + 1), band_node(jb + 1, kb)]
+        )
         point_sets["BAND_NODES"] = np.arange(first, len(points))
     elif band:
         jb, kb = np.meshgrid(np.arange(circumferential), np.arange(axial), indexing="ij")
