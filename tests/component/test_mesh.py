@@ -97,6 +97,7 @@ def test_tied_band_has_its_own_nodes_on_the_core_surface():
     core_outer = core_outer[
         np.isclose(np.hypot(mesh.points[core_outer, 0], mesh.points[core_outer, 2] - 0.3055), 0.305)
     ]
+
     def angle(nodes):
         return np.round(np.arctan2(mesh.points[nodes, 0], 0.3055 - mesh.points[nodes, 2]), 12)
 
