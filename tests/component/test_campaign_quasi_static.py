@@ -1,7 +1,7 @@
 """The embedded default campaign's quasi-static policy does not set its objectives.
 
 ``config/config.yaml`` runs the schema's quasi-static policy (``component.quasi_static``:
-each drive compressed, 4 times the manoeuvre and 2 times the step, the objectives measured
+the manoeuvre compressed 4 times, the step run at the real rates, the objectives measured
 from 0.25 s of real drive on, drive damping 300 1/s) on a wheel without a band, at its
 stable step and with 0.2 s of settling. The compression and the drive damping are
 numerical devices: on the Table 6-4 MT design, with the campaign's own decks
@@ -36,12 +36,14 @@ MT_DENSITY = 20.3
 
 def _campaign_settings(config_name, factors=None):
     """Validated component settings of ``config/<config_name>``, each scenario's policy key
-    in ``factors`` multiplied by its factor."""
+    in ``factors`` multiplied by its factor. A scenario run at the real rates has no
+    compression to halve (a run at half of them is another scenario): it is left alone."""
     config = yaml.safe_load((ROOT / "config" / config_name).read_text())
     settings = component_settings(copy.deepcopy(config.get("component", {})))
     for policy in settings["quasi_static"].values():
         for key, factor in (factors or {}).items():
-            policy[key] *= factor
+            if not (key == "compression" and policy[key] == 1.0):
+                policy[key] *= factor
     return component_settings(settings)
 
 

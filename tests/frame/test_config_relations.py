@@ -184,7 +184,8 @@ def test_shipped_mass_scaling_passes_the_bound():
     for name in ("config.yaml", "thesis.yaml", "graded.yaml"):
         settings = component_settings(yaml.safe_load((ROOT / "config" / name).read_text())["component"])
         for policy in settings["quasi_static"].values():
-            assert policy["dt"] > 0.0
+            # the banded wheels scale their band's mass; the default, without a band, runs at its stable step
+            assert (policy["dt"] > 0.0) == settings["tread_band"]["enabled"]
             assert hub_ring_added_mass_ratio(settings, policy["dt"]) == 0.0  # far below the ring's own step
 
 
