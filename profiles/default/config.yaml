@@ -23,3 +23,7 @@ retries: 1
 # A failed job's log is printed with its error: the one line that names the file and the
 # cause (a full disk, a missing permission) reaches the terminal, not only the log.
 show-failed-logs: true
+# The light steps of the component campaign (`run:` rules: ask, collect, tell, ...) run in a
+# thread of this Snakemake process instead of a new Snakemake process each: without it, each
+# would start Python and parse the workflow again (seconds per generation).
+force-use-threads: true

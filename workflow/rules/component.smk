@@ -24,7 +24,12 @@
 # belongs to one campaign. A larger budget continues a finished campaign.
 #
 # Every step is a `lunarwheel component` command given each file it reads or writes by
-# name. Two places are shared by all the evaluation jobs and so are not the output of any
+# name. The light ones (write_mesh, ask, collect, tell, progress, archive: a few tenths of a
+# second of work) run that command inside the Snakemake process itself (`run:` with the
+# profile's force-use-threads, component_step): a new Python process would cost about a
+# second of imports (pymoo, pandas, pyarrow) each, three per generation, which was most of
+# the campaign's orchestration time; Snakemake has imported them already for the resume
+# check (campaign_state.smk). Two places are shared by all the evaluation jobs and so are not the output of any
 # one job: the evaluation cache (evals/, content-keyed) and its journal (evaluations.log);
 # the rules name them as parameters. A verified previous generation is passed by name as a
 # parameter too, not as an input, so that the DAG never looks behind it.
@@ -36,8 +41,8 @@
 # cached on its own in evals/, so a killed batch runs only its missing evaluations again,
 # and the archive is the same whatever the batch size, the threads or the cores.
 #
-# The light steps (a second or two of Python each) run where the main Snakemake process
-# runs, never as cluster jobs: a Slurm job costs several seconds before its step starts.
+# The light steps run where the main Snakemake process runs, never as cluster jobs: a Slurm
+# job costs several seconds before its step starts.
 
 
 localrules:
@@ -77,9 +82,18 @@ rule write_mesh:
         "results/{campaign}/logs/write_mesh/mesh.log",
     params:
         targets=component_targets_option,
-    shell:
-        "lunarwheel component mesh --campaign {input.campaign} --targets={params.targets:q} "
-        "--mesh {output.mesh} --info {output.info} > {log} 2>&1"
+    run:
+        component_step(
+            log[0],
+            "mesh",
+            "--campaign",
+            input.campaign,
+            f"--targets={params.targets}",
+            "--mesh",
+            output.mesh,
+            "--info",
+            output.info,
+        )
 
 
 rule ask_population:
@@ -92,9 +106,20 @@ rule ask_population:
         "results/{campaign}/logs/ask_population/gen_{gen}.log",
     params:
         previous=component_previous_algorithm,
-    shell:
-        "lunarwheel component ask --campaign {input.campaign} --generation {wildcards.gen} "
-        "--previous={params.previous:q} --population {output.population} --asked {output.asked} > {log} 2>&1"
+    run:
+        component_step(
+            log[0],
+            "ask",
+            "--campaign",
+            input.campaign,
+            "--generation",
+            wildcards.gen,
+            f"--previous={params.previous}",
+            "--population",
+            output.population,
+            "--asked",
+            output.asked,
+        )
 
 
 rule evaluate_batch:
@@ -131,9 +156,18 @@ rule collect_objectives:
         objectives="results/{campaign}/component/gen_{gen}/objectives.parquet",
     log:
         "results/{campaign}/logs/collect_objectives/gen_{gen}.log",
-    shell:
-        "lunarwheel component collect --campaign {input.campaign} --population {input.population} "
-        "--output {output.objectives} {input.records} > {log} 2>&1"
+    run:
+        component_step(
+            log[0],
+            "collect",
+            "--campaign",
+            input.campaign,
+            "--population",
+            input.population,
+            "--output",
+            output.objectives,
+            *input.records,
+        )
 
 
 checkpoint tell_generation:
@@ -148,11 +182,28 @@ checkpoint tell_generation:
         previous_state=component_previous_state,
         evaluations=COMPONENT_EVALUATIONS,
         hv_reference=COMPONENT_HV_REFERENCE,
-    shell:
-        "lunarwheel component tell --campaign {input.campaign} --generation {wildcards.gen} "
-        "--asked {input.asked} --objectives {input.objectives} --previous-state={params.previous_state:q} "
-        "--evaluations {params.evaluations} --hv-reference {params.hv_reference} "
-        "--algorithm {output.algorithm} --state {output.state} > {log} 2>&1 && tail -n 1 {log} >&2"
+    run:
+        component_step(
+            log[0],
+            "tell",
+            "--campaign",
+            input.campaign,
+            "--generation",
+            wildcards.gen,
+            "--asked",
+            input.asked,
+            "--objectives",
+            input.objectives,
+            f"--previous-state={params.previous_state}",
+            "--evaluations",
+            params.evaluations,
+            "--hv-reference",
+            *params.hv_reference,
+            "--algorithm",
+            output.algorithm,
+            "--state",
+            output.state,
+        )
 
 
 rule write_progress:
@@ -166,9 +217,19 @@ rule write_progress:
     params:
         generations=component_dir,
         evaluations=COMPONENT_EVALUATIONS,
-    shell:
-        "lunarwheel component progress --campaign {input.campaign} --generations {params.generations} "
-        "--evaluations {params.evaluations} --output {output.progress} > {log} 2>&1"
+    run:
+        component_step(
+            log[0],
+            "progress",
+            "--campaign",
+            input.campaign,
+            "--generations",
+            params.generations,
+            "--evaluations",
+            params.evaluations,
+            "--output",
+            output.progress,
+        )
 
 
 rule write_archive:
@@ -183,9 +244,21 @@ rule write_archive:
     params:
         generations=component_dir,
         evaluations=COMPONENT_EVALUATIONS,
-    shell:
-        "lunarwheel component archive --campaign {input.campaign} --generations {params.generations} "
-        "--evaluations {params.evaluations} --archive {output.archive} --pareto {output.pareto} > {log} 2>&1"
+    run:
+        component_step(
+            log[0],
+            "archive",
+            "--campaign",
+            input.campaign,
+            "--generations",
+            params.generations,
+            "--evaluations",
+            params.evaluations,
+            "--archive",
+            output.archive,
+            "--pareto",
+            output.pareto,
+        )
 
 
 rule select_tradeoffs:

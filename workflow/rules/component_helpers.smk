@@ -3,6 +3,7 @@
 import json
 import math
 
+from lunarwheel.component.cli import run_in_process
 from lunarwheel.component.evaluate import batch_members, n_batches
 from lunarwheel.component.evaluators import evaluator_for
 from lunarwheel.component.progress import reference_point
@@ -40,6 +41,15 @@ wildcard_constraints:
     batch=r"\d+",
     scenario=r"[a-z]+",
     tradeoff=r"ML|MA|MT|TO-1|TO-2|TO-3",
+
+
+def component_step(log, *argv):
+    """Run the step ``lunarwheel component ARGV`` inside this Snakemake process, messages to ``log``.
+
+    For the light steps (``run:`` rules, see component.smk): their packages are imported
+    here already, so the step costs its own work only, not a new Python process.
+    """
+    run_in_process(argv, log)
 
 
 def component_dir(wildcards):

@@ -22,6 +22,11 @@ local       the whole campaign in one process, without Snakemake
 
 Exit 0 on success; 2 with one line naming the file or key on bad input; 1 when the solver
 cannot be run (not a property of the design: the job may be retried).
+
+:func:`run_in_process` runs one command inside the calling process instead (the workflow's
+light steps, run in Snakemake's own process: a new Python process costs a second of imports
+of pymoo, pandas and pyarrow, more than the step's own work), its messages to a log file and
+a failure raised as :class:`StepFailed` with the same one line.
 """
 
 from __future__ import annotations
@@ -31,7 +36,7 @@ import json
 import sys
 from pathlib import Path
 
-__all__ = ["main"]
+__all__ = ["StepFailed", "main", "run_in_process"]
 
 
 def _optional(value):
@@ -55,21 +60,21 @@ def _settings(args):
     from .settings import component_settings, write_campaign_file
 
     write_campaign_file(component_settings(args.settings), args.output)
-    print(f"campaign settings: {args.output}")
+    print(f"campaign settings: {args.output}", file=args.out)
 
 
 def _mesh(args):
     from .mesh import write_wheel_mesh
 
     info = write_wheel_mesh(_settings_of(args), args.mesh, args.info, _optional(args.targets))
-    print(f"mesh: {info['n_nodes']} nodes, {info['n_hexahedra']} hexahedra, {info['n_shells']} shells")
+    print(f"mesh: {info['n_nodes']} nodes, {info['n_hexahedra']} hexahedra, {info['n_shells']} shells", file=args.out)
 
 
 def _ask(args):
     from .driver import ask_step
 
     frame = ask_step(_settings_of(args), args.generation, _optional(args.previous), args.population, args.asked)
-    print(f"generation {args.generation}: asked {len(frame)} designs")
+    print(f"generation {args.generation}: asked {len(frame)} designs", file=args.out)
 
 
 def _evaluate(args):
@@ -89,7 +94,8 @@ def _evaluate(args):
     write_json_atomic(args.output, record)
     cached = " (cached)" if record.get("cached") else ""
     print(
-        f"{record.get('design_id')} {args.scenario}: {record['status']}{cached} {record.get('reason') or ''}".rstrip()
+        f"{record.get('design_id')} {args.scenario}: {record['status']}{cached} {record.get('reason') or ''}".rstrip(),
+        file=args.out,
     )
 
 
@@ -116,7 +122,8 @@ def _batch(args):
         cached = " (cached)" if record.get("cached") else ""
         print(
             f"{record['index']} {record.get('design_id')} {record['scenario']}: "
-            f"{record['status']}{cached} {record.get('reason') or ''}".rstrip()
+            f"{record['status']}{cached} {record.get('reason') or ''}".rstrip(),
+            file=args.out,
         )
 
 
@@ -130,7 +137,9 @@ def _collect(args):
     frame = generation_objectives(_settings_of(args), pd.read_parquet(args.population), records)
     write_table(args.output, frame, "component/objectives")
     counts = frame["status"].value_counts().to_dict()
-    print(f"objectives: {len(frame)} designs, " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
+    print(
+        f"objectives: {len(frame)} designs, " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())), file=args.out
+    )
 
 
 def _tell(args):
@@ -144,6 +153,7 @@ def _tell(args):
         args.algorithm,
         args.state,
         _optional(args.previous_state),
+        say=args.say,
     )
 
 
@@ -158,14 +168,14 @@ def _progress(args):
     if done < total:
         raise ValueError(f"{args.generations}: {done} of {total} generations are complete and verified")
     frame = write_progress(args.generations, settings, total, args.output)
-    print(f"progress: {len(frame)} generations")
+    print(f"progress: {len(frame)} generations", file=args.out)
 
 
 def _archive(args):
     from .archive import write_archive
 
     n_archive, n_pareto = write_archive(args.generations, _settings_of(args), args.archive, args.pareto)
-    print(f"archive: {n_archive} evaluations, {n_pareto} non-dominated designs")
+    print(f"archive: {n_archive} evaluations, {n_pareto} non-dominated designs", file=args.out)
 
 
 def _select(args):
@@ -176,7 +186,7 @@ def _select(args):
 
     selected = select_tradeoffs(pd.read_parquet(args.archive), _settings_of(args))
     write_table(args.output, selected, "component/selected")
-    print(selected[["tradeoff", "design_id", "score"]].to_string(index=False))
+    print(selected[["tradeoff", "design_id", "score"]].to_string(index=False), file=args.out)
 
 
 def _rerun(args):
@@ -197,7 +207,7 @@ def _rerun(args):
         args.strains,
     )
     write_json_atomic(args.output, record)
-    print(f"{args.tradeoff} {args.scenario}: {record['status']} {record.get('reason') or ''}".rstrip())
+    print(f"{args.tradeoff} {args.scenario}: {record['status']} {record.get('reason') or ''}".rstrip(), file=args.out)
 
 
 def _tradeoffs(args):
@@ -209,7 +219,7 @@ def _tradeoffs(args):
 
     table = tradeoff_table(pd.read_parquet(args.selected), read_records(args.records), _settings_of(args))
     write_table(args.output, table, "component/tradeoffs")
-    print(table.to_string(index=False))
+    print(table.to_string(index=False), file=args.out)
 
 
 def _plot(args):
@@ -236,7 +246,7 @@ def _local(args):
         raise ValueError(f"{args.config}: a campaign config must be a mapping of keys")
     component_dir = Path(args.out) if args.out else Path("results") / config.get("campaign", "default") / "component"
     done = run_campaign_local(component_dir, config.get("component") or {}, args.stop)
-    print(f"{done} generations done in {component_dir}")
+    print(f"{done} generations done in {component_dir}", file=args.out)
 
 
 def _parser(prog: str) -> argparse.ArgumentParser:
@@ -377,9 +387,14 @@ def _parser(prog: str) -> argparse.ArgumentParser:
     return parser
 
 
+def _say_on_stderr(line: str) -> None:
+    print(line, file=sys.stderr)
+
+
 def main(argv=None, prog: str = "lunarwheel component") -> int:
     """Run one command; return the exit code."""
     args = _parser(prog).parse_args(argv)
+    args.out, args.say = sys.stdout, _say_on_stderr
     try:
         args.run(args)
     except RuntimeError as exc:
@@ -390,6 +405,48 @@ def main(argv=None, prog: str = "lunarwheel component") -> int:
         print(f"{prog} {args.command}: {exc}", file=sys.stderr)
         return 2
     return 0
+
+
+class StepFailed(Exception):
+    """A command run by :func:`run_in_process` failed; the message is its one line."""
+
+
+def run_in_process(argv, log, say=_say_on_stderr, prog: str = "lunarwheel component") -> None:
+    """Run one command in this process, as ``lunarwheel component ARGV > LOG 2>&1`` would.
+
+    The command line goes first in ``log``, then the command's messages (``say`` also gets
+    the progress line of ``tell``, which the terminal shows). Only the command's own
+    messages are redirected, never this process's ``sys.stdout``: the caller's other threads
+    (Snakemake's scheduler) go on printing where they did.
+
+    Raises
+    ------
+    StepFailed
+        With the line ``main`` prints (``lunarwheel component COMMAND: what``), also
+        written to ``log``, when the command fails or its arguments are wrong.
+    """
+    import shlex
+
+    argv = [str(word) for word in argv]
+    with open(log, "w", encoding="utf-8") as stream:
+        print(f"{prog} {shlex.join(argv)}", file=stream, flush=True)
+
+        def both(line):
+            print(line, file=stream, flush=True)
+            say(line)
+
+        try:
+            args = _parser(prog).parse_args(argv)
+        except SystemExit as exc:
+            # argparse already said what is wrong, on stderr; the job fails with the words.
+            raise StepFailed(f"{prog}: invalid arguments {shlex.join(argv)} (exit {exc.code})") from None
+        args.out, args.say = stream, both
+        try:
+            args.run(args)
+        except (RuntimeError, OSError, ValueError, KeyError) as exc:
+            line = f"{prog} {args.command}: {exc}"
+            print(line, file=stream, flush=True)
+            raise StepFailed(line) from None
 
 
 if __name__ == "__main__":

@@ -205,12 +205,19 @@ def ask_step(settings: dict, generation: int, previous_algorithm, population_pat
 
 
 def tell_step(
-    settings: dict, generation: int, asked_path, objectives_path, algorithm_path, state_path, previous_state=None
+    settings: dict,
+    generation: int,
+    asked_path,
+    objectives_path,
+    algorithm_path,
+    state_path,
+    previous_state=None,
+    say=None,
 ) -> dict:
     """The tell step: write ``algorithm.pkl``, then the seal ``state.json``; return the seal.
 
     ``previous_state`` is the previous generation's ``state.json`` (generation > 0), the
-    link of the hash chain. Prints the progress line on stderr.
+    link of the hash chain. Gives the progress line to ``say`` (default: prints it on stderr).
     """
     if generation > 0 and not previous_state:
         raise ValueError(f"generation {generation} needs the previous generation's state.json")
@@ -230,6 +237,10 @@ def tell_step(
         front_hypervolume(algorithm, settings),
         time.time() - asked["asked_at"],
     )
-    print(progress_line(progress_row(state, settings, objectives_path), names), file=sys.stderr)
+    line = progress_line(progress_row(state, settings, objectives_path), names)
+    if say is None:
+        print(line, file=sys.stderr)
+    else:
+        say(line)
     write_seal(state_path, state)
     return state
