@@ -27,7 +27,9 @@ import io
 import json
 import os
 import resource
+import shlex
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -84,17 +86,20 @@ def _campaign_config(name: str, generations: int, per_job: int) -> dict:
 CAMPAIGNS = {"default": "config.yaml", "thesis": "thesis.yaml"}
 
 # wheelsim behind a wrapper that appends the CPU time (user + system, s) of each run to
-# CPU_LOG: the solver's own CPU time, apart from the campaign's. The wrapper's own Python
-# start is not in it, so it counts as orchestration.
-TIMING_SOLVER = """#!{python}
-import os, resource, subprocess, sys
-code = subprocess.call([{solver!r}, *sys.argv[1:]])
-if sys.argv[1:] != ["--version"]:
-    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
-    fd = os.open({log!r}, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
-    os.write(fd, f"{{usage.ru_utime + usage.ru_stime:.6f}}\\n".encode())
-    os.close(fd)
-sys.exit(code)
+# CPU_LOG: the solver's own CPU time, apart from the campaign's. A shell script, so that the
+# wrapper itself costs a few milliseconds (a Python one cost ~30 ms a run, counted as
+# orchestration); bash's `times` prints the user and system time of its finished children.
+TIMING_SOLVER = """#!/bin/bash
+{solver} "$@"
+code=$?
+if [ "$*" != "--version" ]; then
+    # Not in a pipeline: a subshell would not see this shell's children's times.
+    times > {log}.$$
+    awk 'NR == 2 {{split($1, u, /[ms]/); split($2, s, /[ms]/); printf "%.6f\\n", 60 * (u[1] + s[1]) + u[2] + s[2]}}' \\
+        {log}.$$ >> {log}
+    rm -f {log}.$$
+fi
+exit $code
 """
 
 
@@ -102,41 +107,64 @@ def _timing_solver(folder: Path) -> tuple[Path, Path]:
     """The wrapper around wheelsim (same --version, so the same evaluation keys) and its log."""
     folder.mkdir(parents=True, exist_ok=True)
     wrapper, log = folder / "wheelsim-timed", folder / "solver-cpu.log"
-    wrapper.write_text(TIMING_SOLVER.format(python=sys.executable, solver=str(SOLVER), log=str(log)))
+    wrapper.write_text(TIMING_SOLVER.format(solver=shlex.quote(str(SOLVER)), log=shlex.quote(str(log))))
     wrapper.chmod(0o755)
     return wrapper, log
 
 
-def bench_campaigns(root: Path, names, per_jobs, cores_list, generations: int) -> None:
-    print(f"campaigns: first {generations} generations on wheelsim, fresh evaluation cache each run")
+def _campaign_run(root: Path, name: str, generations: int, per_job: int, cores: int) -> dict:
+    """One campaign run from a fresh folder: its wall time, solver time and CPU figures."""
+    config = _campaign_config(name, generations, per_job)
+    run = root / f"{name}-{per_job}-{cores}"
+    solver, cpu_log = _timing_solver(run / "timing")
+    config["component"]["solver"] = str(solver)
+    folder = make_workflow(run / "wf", config)
+    used = {}
+    wall = _timed(folder, cores, f"results/{name}/component/archive.parquet", cpu=used)
+    records = _records(folder)
+    solver_cpu = sum(float(line) for line in cpu_log.read_text().split()) if cpu_log.exists() else 0.0
+    shutil.rmtree(run)
+    return {
+        "evals": len(records),
+        "wall": wall,
+        "solver_wall": sum(r.get("wall_time_s") or 0.0 for r in records if not r.get("cached")),
+        "cpu": used["cpu"],
+        "solver_cpu": solver_cpu,
+        "load": os.getloadavg()[0],
+    }
+
+
+def bench_campaigns(root: Path, names, per_jobs, cores_list, generations: int, repeats: int) -> None:
+    print(
+        f"campaigns: first {generations} generations on wheelsim, fresh evaluation cache each run, "
+        f"median of {repeats} runs"
+    )
     print("  wall: overhead = cores x campaign wall - sum of the evaluations' wall times (S)")
-    print("  CPU:  overhead = CPU of the campaign's processes - CPU of the solver runs")
+    print("  CPU:  overhead = CPU of the campaign's processes - CPU of the solver runs (the figure to")
+    print("        quote on a shared machine: it does not count time spent waiting for other users)")
     print(
         f"{'campaign':<8} {'per job':>7} {'cores':>5} {'evals':>5} {'wall s':>7} {'S s':>7} {'evals/h':>7} "
-        f"{'wall overhead s/eval':>20} {'share':>6} {'CPU overhead s/eval':>19} {'share':>6}  load"
+        f"{'wall overhead s/eval':>20} {'share':>6} {'solver CPU s':>12} {'CPU overhead s/eval':>19} {'share':>6}"
+        f"  {'shares of the runs':<18} load"
     )
     for name in names:
         for per_job in per_jobs:
             for cores in cores_list:
-                config = _campaign_config(name, generations, per_job)
-                run = root / f"{name}-{per_job}-{cores}"
-                solver, cpu_log = _timing_solver(run / "timing")
-                config["component"]["solver"] = str(solver)
-                folder = make_workflow(run / "wf", config)
-                used = {}
-                wall = _timed(folder, cores, f"results/{name}/component/archive.parquet", cpu=used)
-                records = _records(folder)
-                n = len(records)
-                solver_wall = sum(r.get("wall_time_s") or 0.0 for r in records if not r.get("cached"))
-                solver_cpu = sum(float(line) for line in cpu_log.read_text().split()) if cpu_log.exists() else 0.0
-                wall_overhead, cpu_overhead = cores * wall - solver_wall, used["cpu"] - solver_cpu
+                runs = [_campaign_run(root, name, generations, per_job, cores) for _ in range(repeats)]
+                for run in runs:
+                    run["wall_overhead"] = cores * run["wall"] - run["solver_wall"]
+                    run["cpu_overhead"] = run["cpu"] - run["solver_cpu"]
+                    run["cpu_share"] = run["cpu_overhead"] / run["solver_cpu"]
+                med = {key: statistics.median(run[key] for run in runs) for key in runs[0]}
+                n = runs[0]["evals"]
+                shares = " ".join(f"{run['cpu_share']:.1%}" for run in runs)
                 print(
-                    f"{name:<8} {per_job:>7} {cores:>5} {n:>5} {wall:>7.1f} {solver_wall:>7.1f} {n / wall * 3600:>7.0f} "
-                    f"{wall_overhead / n:>20.3f} {wall_overhead / solver_wall:>6.1%} "
-                    f"{cpu_overhead / n:>19.3f} {cpu_overhead / solver_cpu:>6.1%}  {os.getloadavg()[0]:.1f}",
+                    f"{name:<8} {per_job:>7} {cores:>5} {n:>5} {med['wall']:>7.1f} {med['solver_wall']:>7.1f} "
+                    f"{n / med['wall'] * 3600:>7.0f} {med['wall_overhead'] / n:>20.3f} "
+                    f"{med['wall_overhead'] / med['solver_wall']:>6.1%} {med['solver_cpu']:>12.1f} "
+                    f"{med['cpu_overhead'] / n:>19.3f} {med['cpu_share']:>6.1%}  {shares:<18} {med['load']:.1f}",
                     flush=True,
                 )
-                shutil.rmtree(run)
 
 
 def bench_overhead(root: Path, per_jobs) -> None:
@@ -207,6 +235,7 @@ def main() -> None:
     parser.add_argument("--per-job", nargs="+", type=int, default=[1, 20], help="evaluations_per_job values")
     parser.add_argument("--cores", nargs="+", type=int, default=[1, 2])
     parser.add_argument("--generations", type=int, default=2)
+    parser.add_argument("--repeats", type=int, default=3, help="runs of each campaign; their median is printed")
     parser.add_argument("--skip-campaigns", action="store_true")
     parser.add_argument("--skip-overhead", action="store_true")
     parser.add_argument("--skip-scale", action="store_true")
@@ -215,7 +244,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory(prefix="bench_campaign_") as tmp:
         root = Path(tmp)
         if not args.skip_campaigns:
-            bench_campaigns(root, args.campaigns, args.per_job, args.cores, args.generations)
+            bench_campaigns(root, args.campaigns, args.per_job, args.cores, args.generations, args.repeats)
         if not args.skip_overhead:
             bench_overhead(root, args.per_job)
         if not args.skip_scale:

@@ -64,10 +64,11 @@ def batch_members(settings: dict, batch: int) -> list[tuple[int, str]]:
 
 
 def _read_population(population_path) -> list[dict]:
-    # pyarrow alone: an evaluation job does not pay for importing pandas.
+    # pyarrow alone, and ParquetFile rather than read_table: an evaluation job pays neither
+    # for importing pandas nor for pyarrow.dataset (read_table's import, ~0.3 s of CPU).
     import pyarrow.parquet as pq
 
-    return pq.read_table(population_path).to_pylist()
+    return pq.ParquetFile(population_path).read().to_pylist()
 
 
 def _evaluate_row(settings, population, index, scenario, cache, solver, mesh, mesh_info) -> dict:
