@@ -29,7 +29,9 @@ from fault_campaign import (
     zdt1_config,
 )
 
-CONFIG = zdt1_config("writer", population=4, evaluations=12, seed=9)
+# 25 generations: the first run must outlast a second Snakemake's start and a dry run
+# (a generation of ZDT1 costs about a second, its light steps run inside Snakemake).
+CONFIG = zdt1_config("writer", population=4, evaluations=100, seed=9)
 
 
 @pytest.fixture(scope="module")

@@ -3,7 +3,8 @@
 Thesis section 6.1.2, Table 6-2: population 10, SBX crossover (probability 0.8, eta 20),
 polynomial mutation (eta 20, probability 0.2 per variable, every offspring visited),
 binary tournament on constraint violation, rank and crowding. One generation is three steps
-that run as separate processes (Snakemake jobs):
+that run as separate Snakemake jobs (the ask and the tell inside the Snakemake process, the
+evaluations as processes of their own), each loading what the previous one wrote:
 
 1. ``ask`` (:func:`ask_step`): load the previous generation's algorithm state (or set it
    up with the seed), ask for the offspring, write ``population.parquet`` and the asked
