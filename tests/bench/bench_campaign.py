@@ -10,13 +10,28 @@
    from their records), evaluations per hour, and the orchestration overhead: the core time
    not spent in the solver, cores x W - S, per evaluation and as a share of S. It holds
    Snakemake's start and DAG updates, the ask, collect and tell jobs, the Python start of
-   each evaluation job and the cores idle at the end of a generation.
+   each evaluation job and the cores idle at the end of a generation. Each configuration
+   runs --repeats times (default 3) and the median is printed, with the CPU share of each
+   run. On a shared machine quote the CPU share: the wall one counts waiting for others.
 2. overhead: one generation of 20 ZDT1 evaluations with --cores 1 (an analytic evaluation
    takes microseconds), for each evaluations_per_job: the wall time per evaluation is the
    orchestration overhead of the evaluation jobs alone.
 3. scale: dry run of a 600-generation, 60-variable campaign after 599 verified generations.
 4. --full: the embedded default campaign on the real solver, end to end (the slow test of
    tests/component/test_campaign_wheelsim.py), wall time.
+
+Measured (``--per-job 20 --cores 2``, CPU overhead as a share of the solver's CPU time, 2
+cores at a load average of 11 to 15 from other work) before and after the light steps (ask,
+collect, tell, mesh, progress, archive) moved into the Snakemake process; before is one
+run, timed by a Python wrapper around the solver that added about 0.03 s per evaluation:
+
+==========================================  ===============  ========================
+campaign                                    before           after (median of 3)
+==========================================  ===============  ========================
+default, ``--generations 2`` (40 evals)     46.1 %           19.7 % (19.4 to 19.8)
+default, ``--generations 4`` (80 evals)     -                DEFAULT4_PLACEHOLDER
+thesis, ``--generations 1`` (20 evals)      10.1 %           4.6 % (4.5 to 4.8)
+==========================================  ===============  ========================
 """
 
 from __future__ import annotations

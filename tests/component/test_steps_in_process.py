@@ -22,7 +22,7 @@ import pytest
 import yaml
 from campaign_helpers import BIN, MEASURED, PROFILE
 
-from lunarwheel.component.cli import StepFailed, run_in_process
+from lunarwheel.component.cli import StepFailed, main, run_in_process
 from lunarwheel.component.settings import component_settings, write_campaign_file
 
 SETTINGS = {"evaluator": "zdt1", "algorithm": {"population": 6, "evaluations": 12, "seed": 3}}
@@ -108,3 +108,12 @@ def test_wrong_arguments_fail_the_step_without_ending_the_process(tmp_path, camp
 def test_the_workflow_profile_runs_run_rules_in_snakemakes_own_process():
     profile = yaml.safe_load((PROFILE / "config.yaml").read_text())
     assert profile.get("force-use-threads") is True
+
+
+def test_the_local_runner_keeps_its_out_folder(tmp_path, capsys):
+    """``local --out`` names a folder; the commands' message stream is another attribute."""
+    config = tmp_path / "campaign.yaml"
+    config.write_text(yaml.safe_dump({"campaign": "local", "component": SETTINGS}))
+    assert main(["local", str(config), "--out", str(tmp_path / "component"), "--stop", "1"]) == 0
+    assert (tmp_path / "component" / "gen_000" / "state.json").exists()
+    assert capsys.readouterr().out.strip() == f"1 generations done in {tmp_path / 'component'}"

@@ -60,21 +60,23 @@ def _settings(args):
     from .settings import component_settings, write_campaign_file
 
     write_campaign_file(component_settings(args.settings), args.output)
-    print(f"campaign settings: {args.output}", file=args.out)
+    print(f"campaign settings: {args.output}", file=args.stream)
 
 
 def _mesh(args):
     from .mesh import write_wheel_mesh
 
     info = write_wheel_mesh(_settings_of(args), args.mesh, args.info, _optional(args.targets))
-    print(f"mesh: {info['n_nodes']} nodes, {info['n_hexahedra']} hexahedra, {info['n_shells']} shells", file=args.out)
+    print(
+        f"mesh: {info['n_nodes']} nodes, {info['n_hexahedra']} hexahedra, {info['n_shells']} shells", file=args.stream
+    )
 
 
 def _ask(args):
     from .driver import ask_step
 
     frame = ask_step(_settings_of(args), args.generation, _optional(args.previous), args.population, args.asked)
-    print(f"generation {args.generation}: asked {len(frame)} designs", file=args.out)
+    print(f"generation {args.generation}: asked {len(frame)} designs", file=args.stream)
 
 
 def _evaluate(args):
@@ -95,7 +97,7 @@ def _evaluate(args):
     cached = " (cached)" if record.get("cached") else ""
     print(
         f"{record.get('design_id')} {args.scenario}: {record['status']}{cached} {record.get('reason') or ''}".rstrip(),
-        file=args.out,
+        file=args.stream,
     )
 
 
@@ -123,7 +125,7 @@ def _batch(args):
         print(
             f"{record['index']} {record.get('design_id')} {record['scenario']}: "
             f"{record['status']}{cached} {record.get('reason') or ''}".rstrip(),
-            file=args.out,
+            file=args.stream,
         )
 
 
@@ -138,7 +140,8 @@ def _collect(args):
     write_table(args.output, frame, "component/objectives")
     counts = frame["status"].value_counts().to_dict()
     print(
-        f"objectives: {len(frame)} designs, " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())), file=args.out
+        f"objectives: {len(frame)} designs, " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())),
+        file=args.stream,
     )
 
 
@@ -168,14 +171,14 @@ def _progress(args):
     if done < total:
         raise ValueError(f"{args.generations}: {done} of {total} generations are complete and verified")
     frame = write_progress(args.generations, settings, total, args.output)
-    print(f"progress: {len(frame)} generations", file=args.out)
+    print(f"progress: {len(frame)} generations", file=args.stream)
 
 
 def _archive(args):
     from .archive import write_archive
 
     n_archive, n_pareto = write_archive(args.generations, _settings_of(args), args.archive, args.pareto)
-    print(f"archive: {n_archive} evaluations, {n_pareto} non-dominated designs", file=args.out)
+    print(f"archive: {n_archive} evaluations, {n_pareto} non-dominated designs", file=args.stream)
 
 
 def _select(args):
@@ -186,7 +189,7 @@ def _select(args):
 
     selected = select_tradeoffs(pd.read_parquet(args.archive), _settings_of(args))
     write_table(args.output, selected, "component/selected")
-    print(selected[["tradeoff", "design_id", "score"]].to_string(index=False), file=args.out)
+    print(selected[["tradeoff", "design_id", "score"]].to_string(index=False), file=args.stream)
 
 
 def _rerun(args):
@@ -207,7 +210,9 @@ def _rerun(args):
         args.strains,
     )
     write_json_atomic(args.output, record)
-    print(f"{args.tradeoff} {args.scenario}: {record['status']} {record.get('reason') or ''}".rstrip(), file=args.out)
+    print(
+        f"{args.tradeoff} {args.scenario}: {record['status']} {record.get('reason') or ''}".rstrip(), file=args.stream
+    )
 
 
 def _tradeoffs(args):
@@ -219,7 +224,7 @@ def _tradeoffs(args):
 
     table = tradeoff_table(pd.read_parquet(args.selected), read_records(args.records), _settings_of(args))
     write_table(args.output, table, "component/tradeoffs")
-    print(table.to_string(index=False), file=args.out)
+    print(table.to_string(index=False), file=args.stream)
 
 
 def _plot(args):
@@ -246,7 +251,7 @@ def _local(args):
         raise ValueError(f"{args.config}: a campaign config must be a mapping of keys")
     component_dir = Path(args.out) if args.out else Path("results") / config.get("campaign", "default") / "component"
     done = run_campaign_local(component_dir, config.get("component") or {}, args.stop)
-    print(f"{done} generations done in {component_dir}", file=args.out)
+    print(f"{done} generations done in {component_dir}", file=args.stream)
 
 
 def _parser(prog: str) -> argparse.ArgumentParser:
@@ -394,7 +399,7 @@ def _say_on_stderr(line: str) -> None:
 def main(argv=None, prog: str = "lunarwheel component") -> int:
     """Run one command; return the exit code."""
     args = _parser(prog).parse_args(argv)
-    args.out, args.say = sys.stdout, _say_on_stderr
+    args.stream, args.say = sys.stdout, _say_on_stderr
     try:
         args.run(args)
     except RuntimeError as exc:
@@ -440,7 +445,7 @@ def run_in_process(argv, log, say=_say_on_stderr, prog: str = "lunarwheel compon
         except SystemExit as exc:
             # argparse already said what is wrong, on stderr; the job fails with the words.
             raise StepFailed(f"{prog}: invalid arguments {shlex.join(argv)} (exit {exc.code})") from None
-        args.out, args.say = stream, both
+        args.stream, args.say = stream, both
         try:
             args.run(args)
         except (RuntimeError, OSError, ValueError, KeyError) as exc:
