@@ -29,9 +29,12 @@
 # profile's force-use-threads, component_step): a new Python process would cost about a
 # second of imports (pymoo, pandas, pyarrow) each, three per generation, which was most of
 # the campaign's orchestration time; Snakemake has imported them already for the resume
-# check (campaign_state.smk). Two places are shared by all the evaluation jobs and so are not the output of any
-# one job: the evaluation cache (evals/, content-keyed) and its journal (evaluations.log);
-# the rules name them as parameters. A verified previous generation is passed by name as a
+# check (campaign_state.smk). The evaluations stay processes of their own (cluster jobs on
+# Slurm).
+#
+# Two places are shared by all the evaluation jobs and so are not the output of any one job:
+# the evaluation cache (evals/, content-keyed) and its journal (evaluations.log); the rules
+# name them as parameters. A verified previous generation is passed by name as a
 # parameter too, not as an input, so that the DAG never looks behind it.
 #
 # Job granularity: a generation's designs x scenarios are cut into batches of
