@@ -21,15 +21,16 @@
    tests/component/test_campaign_wheelsim.py), wall time.
 
 Measured (``--per-job 20 --cores 2``, CPU overhead as a share of the solver's CPU time, 2
-cores at a load average of 11 to 15 from other work) before and after the light steps (ask,
+cores at a load average of 8 to 15 from other work) before and after the light steps (ask,
 collect, tell, mesh, progress, archive) moved into the Snakemake process; before is one
-run, timed by a Python wrapper around the solver that added about 0.03 s per evaluation:
+run, for the 2- and 1-generation rows timed by a Python wrapper around the solver that
+added 0.036 s of CPU per evaluation (this shell one: 0.003 s):
 
 ==========================================  ===============  ========================
 campaign                                    before           after (median of 3)
 ==========================================  ===============  ========================
 default, ``--generations 2`` (40 evals)     46.1 %           19.7 % (19.4 to 19.8)
-default, ``--generations 4`` (80 evals)     -                DEFAULT4_PLACEHOLDER
+default, ``--generations 4`` (80 evals)     33.8 %           10.5 % (10.3 to 11.0)
 thesis, ``--generations 1`` (20 evals)      10.1 %           4.6 % (4.5 to 4.8)
 ==========================================  ===============  ========================
 """
