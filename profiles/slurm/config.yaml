@@ -65,3 +65,6 @@ nolock: true
 rerun-triggers: [mtime, params, input]
 retries: 1
 show-failed-logs: true
+# The light steps (`run:` rules) run in a thread of the main Snakemake process, on the
+# login node, instead of a new Snakemake each.
+force-use-threads: true
