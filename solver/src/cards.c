@@ -5,6 +5,7 @@
 #include <string.h>
 #include <strings.h>
 #include "la.h"
+#include "soil.h"
 
 /* Element families this build implements. */
 static int elementSupported(wsElemType t) { return t == ws_elemHex8 || t == ws_elemShell4 || t == ws_elemBeam2; }
@@ -241,6 +242,43 @@ wsStatus wsCards_ReadContact(wsModel *m)
     return ws_ok;
 }
 
+wsStatus wsCards_ReadSoil(wsModel *m)
+{
+    const wsDeck *d = &m->deck;
+    wsStatus s;
+    const wsCard *c = findSingle(d, "SOIL", &s);
+    m->soil = NULL;
+    if (s || !c) return s;
+    const char *const allowed[] = {"KC", "KPHI", "N", "B", "COHESION", "PHI", "K", "UNLOAD_MODULUS", "CELL", NULL};
+    if ((s = wsCard_Allow(d, c, allowed))) return s;
+    if ((s = wsCard_NoData(d, c))) return s;
+    if (!m->contact.groundPresent) return wsCard_Error(d, c, "*SOIL needs *GROUND (its Z is the soil's surface)");
+    wsSoilDef k;
+    memset(&k, 0, sizeof k);
+    k.card = (int)(c - d->cards);
+    /* moduli of real soils span k_c 0-1e7 Pa/m^(n-1), k_phi 1e4-1e9 Pa/m^n
+     * (Wong, Table 2.3; n 0.2-1.6); beyond 1e12 is a unit slip */
+    if ((s = wsCard_Double(d, c, "KC", 1, 0.0, 0.0, 1e12, 0, &k.kc))) return s;
+    if ((s = wsCard_Double(d, c, "KPHI", 1, 0.0, 0.0, 1e12, 0, &k.kphi))) return s;
+    if ((s = wsCard_Double(d, c, "N", 1, 0.0, 0.0, 3.0, 1, &k.n))) return s;
+    if ((s = wsCard_Double(d, c, "B", 1, 0.0, 0.0, 100.0, 1, &k.b))) return s;
+    if ((s = wsCard_Double(d, c, "COHESION", 0, 0.0, 0.0, 1e9, 0, &k.cohesion))) return s;
+    /* radians, as every angle of the deck: 90 degrees and beyond is no friction angle */
+    if ((s = wsCard_Double(d, c, "PHI", 0, 0.0, 0.0, 1.5707963267948966, 0, &k.phi))) return s;
+    if (!(k.phi < 1.5707963267948966))
+        return wsCard_Error(d, c, "PHI of *SOIL must be below pi/2 rad (got %g; angles in radians)", k.phi);
+    if ((s = wsCard_Double(d, c, "K", 1, 0.0, 0.0, 10.0, 1, &k.shearK))) return s;
+    if ((s = wsCard_Double(d, c, "UNLOAD_MODULUS", 1, 0.0, 0.0, 1e15, 1, &k.unload))) return s;
+    if ((s = wsCard_Double(d, c, "CELL", 0, 0.0, 0.0, 100.0, 1, &k.cell))) return s;
+    if (!wsCard_Find(c, "CELL")) k.cell = 0.0;
+    if (!(k.kc / k.b + k.kphi > 0.0))
+        return wsCard_Error(d, c, "*SOIL needs KC / B + KPHI > 0 (a soil that carries no pressure)");
+    m->soil = wsAlloc(1, sizeof(wsSoil));
+    memset(m->soil, 0, sizeof *m->soil);
+    m->soil->def = k;
+    return ws_ok;
+}
+
 static wsStatus parseDofs(const wsDeck *d, const wsCard *c, const char *v, int *mask)
 {
     *mask = 0;
@@ -431,7 +469,8 @@ fail:
 static const char *const g_known[] = {"HEADING",  "NODE",          "ELEMENT",          "ELSET",        "NSET",
                                       "MATERIAL", "SOLID SECTION", "SHELL SECTION",    "BEAM SECTION", "HUB",
                                       "GROUND",   "OBSTACLE",      "CONTACT",          "CONTROL",      "OUTPUT",
-                                      "BOUNDARY", "CLOAD",         "INITIAL VELOCITY", "TIE",          NULL};
+                                      "BOUNDARY", "CLOAD",         "INITIAL VELOCITY", "TIE",          "SOIL",
+                                      NULL};
 
 wsStatus wsCards_CheckKeywords(const wsDeck *d)
 {

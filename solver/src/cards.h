@@ -25,6 +25,8 @@ wsStatus wsCards_ReadOutput(wsModel *m);
 wsStatus wsCards_ReadHub(wsModel *m);
 wsStatus wsCards_ReadContact(wsModel *m);
 wsStatus wsCards_ReadLoadsAndSupports(wsModel *m);
+/* *SOIL (after *GROUND): m->soil allocated with its definition, or NULL. */
+wsStatus wsCards_ReadSoil(wsModel *m);
 /* The section cards; *secOut is allocated (wsFree). */
 wsStatus wsCards_ReadSections(wsModel *m, wsSection **secOut, int *nsecOut);
 

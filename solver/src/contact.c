@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "la.h"
+#include "soil.h"
 #include "tie.h"
 
 typedef struct Face {
@@ -572,8 +573,8 @@ void wsContact_Apply(wsModel *m, double dt)
         double *damped = c->fd + 3 * q, *tang = c->ft + 3 * q;
         damped[0] = damped[1] = damped[2] = 0.0;
         tang[0] = tang[1] = tang[2] = 0.0;
-        /* ground plane z = Z */
-        double pen = Z - m->z[i];
+        /* ground plane z = Z (a *SOIL takes its place, below) */
+        double pen = m->soil ? 0.0 : Z - m->z[i];
         if (pen > 0.0) {
             const double n[3] = {0, 0, 1};
             fnTot += faceForce(k, c->cn[q], c->mu, n, pen, v, c->sg + 3 * q, dt, f, &elastic, &dSpring, damped, tang);
@@ -624,6 +625,7 @@ void wsContact_Apply(wsModel *m, double dt)
         if (!inStep) releaseSpring(k, c->so + 3 * q, &dSpring);
         c->fn[q] = fnTot;
     }
+    if (m->soil) wsSoil_Apply(m, dt, ftot);
     if (c->obstacle) edgeContact(m, dt, &elastic, &dSpring, ftot);
     for (int q = 0; q < c->n; ++q)
         if (c->fn[q] > 0.0) area += c->area[q];

@@ -4,6 +4,7 @@
 #include <string.h>
 #include "beam2.h"
 #include "contact.h"
+#include "soil.h"
 #include "hex8.h"
 #include "hub.h"
 #include "la.h"
@@ -636,6 +637,8 @@ static void energies(wsModel *m, wsWork *w, double dtv, int first)
         fric -= dw * wsDot3(ft, vm);
     }
     m->contact.frictionDissipated += fric;
+    /* the soil's plastic work and stored rebound */
+    if (m->soil) m->soil->work += wsSoil_Work(m, w->vox, w->voy, w->voz, dw);
     m->ke = ke;
     /* the first step's increments (t = 0 to dt/2) are booked after row t = 0 */
     if (first) {

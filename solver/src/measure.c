@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include "integrate.h"
+#include "soil.h"
 
 /* steps whose energy errors are judged together at the last of them */
 #define WS_ENERGY_STARTUP 100
@@ -78,14 +79,15 @@ void wsMeasure_SetEnergyFloor(wsModel *m)
 
 int wsMeasure_CheckEnergy(wsModel *m, long n)
 {
-    double total = m->ke + m->ie + m->ce + m->fricE + m->dampE + m->contactDampE - m->work;
+    double soilE = m->soil ? m->soil->work : 0.0; /* given to the soil (soil.h) */
+    double total = m->ke + m->ie + m->ce + m->fricE + m->dampE + m->contactDampE + soilE - m->work;
     if (!isfinite(total) || !isfinite(m->hubPosN[2])) {
         wsModel_Fail(m, "nan", "NaN or infinite value in the solution at step %ld (t = %.6g s)", n, m->t);
         return 1;
     }
     if (n == 0) m->e0 = total;
     m->energyRef =
-        fmax(m->energyRef, fmax(fmax(m->ke, m->ie), fmax(fabs(m->work), m->dampE + m->fricE + m->contactDampE)));
+        fmax(m->energyRef, fmax(fmax(m->ke, m->ie), fmax(fabs(m->work), m->dampE + m->fricE + m->contactDampE + soilE)));
     m->energyError = m->energyRef > 0.0 ? fabs(total - m->e0) / m->energyRef : 0.0;
     m->energyErrorPeak = fmax(m->energyErrorPeak, fabs(total - m->e0));
     /* runaway: the error is large even against all the energy that flowed in

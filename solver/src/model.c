@@ -15,6 +15,7 @@
 #include "la.h"
 #include "massfactor.h"
 #include "massscaling.h"
+#include "soil.h"
 #include "tie.h"
 
 static void allocNodes(wsModel *m)
@@ -99,6 +100,7 @@ static wsStatus buildModel(wsModel *m, wsError *err)
     if ((s = wsCards_ReadOutput(m))) return s;
     if ((s = wsCards_ReadHub(m))) return s;
     if ((s = wsCards_ReadContact(m))) return s;
+    if ((s = wsCards_ReadSoil(m))) return s;
     if ((s = wsCards_ReadLoadsAndSupports(m))) return s;
     if ((s = wsCards_ReadSections(m, &sec, &nsec))) return s;
     /* one section per element */
@@ -181,6 +183,7 @@ static wsStatus buildModel(wsModel *m, wsError *err)
         }
     }
     if ((s = wsContact_Setup(m))) goto done;
+    if ((s = wsSoil_Setup(m))) goto done;
     wsMassScaling_SetupTimeStep(m);
     if (m->contact.present) wsContact_SetDamping(m);
     if ((s = applyInitialVelocity(m))) goto done;
@@ -211,6 +214,7 @@ void wsDestroyModel(wsModel *m)
     wsMesh_Free(&m->mesh);
     wsFreeDeck(&m->deck);
     wsMassFactor_Free(m->massFactor);
+    wsSoil_Free(m->soil);
     void *p[] = {m->mat,
                  m->X,
                  m->Y,

@@ -181,6 +181,7 @@ struct wsModel {
 
     wsHub hub;
     wsContact contact;
+    struct wsSoil *soil; /* *SOIL: the terramechanics ground (soil.h); NULL: the rigid plane */
     wsTie tie;
     wsEquilibrium equilibrium;
     int nbc, nload;

@@ -7,6 +7,7 @@
 #include "integrate.h"
 #include "material.h"
 #include "measure.h"
+#include "soil.h"
 
 static void path(char *buf, size_t n, const wsOutputFiles *o, const char *name, const char *suffix)
 {
@@ -92,6 +93,14 @@ wsStatus wsOutput_Open(wsOutputFiles *o, const wsModel *m, const char *dir, wsEr
         return ws_errIO;
     }
     fprintf(o->extra, "time,contact_fx,contact_fy,contact_fz\n");
+    if (m->soil) {
+        o->soil = openTmp(o, "soil.csv", "w");
+        if (!o->soil) {
+            wsError_Set(err, dir, 0, "cannot write soil.csv: %s", strerror(errno));
+            return ws_errIO;
+        }
+        fprintf(o->soil, "time,sinkage,motion_resistance,thrust,drawbar_pull,soil_fz,soil_energy\n");
+    }
     if (m->output.strains) {
         o->strains = openTmp(o, "strains.bin", "wb");
         if (!o->strains) {
@@ -130,6 +139,11 @@ void wsOutput_History(wsOutputFiles *o, const wsModel *m)
         m->hubPosN[2], h->present ? h->fx : 0.0, h->present ? h->fy : 0.0, h->present ? h->fz : 0.0,
         h->present ? h->torque : 0.0, m->ke, m->ie, m->ce, m->fricE, m->work, m->dampE + m->contactDampE);
     fprintf(o->extra, "%.10g,%.10g,%.10g,%.10g\n", m->t, m->contact.force[0], m->contact.force[1], m->contact.force[2]);
+    if (o->soil) {
+        const wsSoil *q = m->soil;
+        fprintf(o->soil, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", m->t, q->sinkage, q->resistance, q->thrust,
+                q->thrust - q->resistance, q->support, q->work);
+    }
     if (o->watch) {
         const wsSet *s = &m->mesh.sets[m->output.watchSet];
         double u[3] = {0, 0, 0}, r[3] = {0, 0, 0}, f[3] = {0, 0, 0};
@@ -233,6 +247,10 @@ wsStatus wsOutput_Close(wsOutputFiles *o, const wsModel *m, int failed, double w
     o->history = NULL;
     commit(o, "history_extra.csv", o->extra);
     o->extra = NULL;
+    if (o->soil) {
+        commit(o, "soil.csv", o->soil);
+        o->soil = NULL;
+    }
     if (o->strains) {
         commit(o, "strains.bin", o->strains);
         o->strains = NULL;
@@ -323,6 +341,21 @@ wsStatus wsOutput_Close(wsOutputFiles *o, const wsModel *m, int failed, double w
     jnum(f, "energy_error", m->energyError, 0);
     jnum(f, "energy_error_max", m->energyRef > 0.0 ? m->energyErrorPeak / m->energyRef : 0.0, 0);
     jnum(f, "ke_ie_ratio", m->ie > 0.0 ? m->ke / m->ie : 0.0, 0);
+    if (m->soil) {
+        /* the terramechanics ground (soil.h): means over the measured part of
+         * the drive, or the last step's figures without a drive */
+        const wsSoil *q = m->soil;
+        double nq = (double)q->nMeasured, z = q->nMeasured ? q->sumSinkage / nq : q->sinkage;
+        double r = q->nMeasured ? q->sumResistance / nq : q->resistance, t = q->nMeasured ? q->sumThrust / nq : q->thrust;
+        jnum(f, "sinkage", z, 0);
+        jnum(f, "motion_resistance", r, 0);
+        jnum(f, "thrust", t, 0);
+        jnum(f, "drawbar_pull", t - r, 0);
+        jnum(f, "slip", q->slip, 0);
+        jnum(f, "rolling_radius", q->radius, 0);
+        jnum(f, "soil_energy", q->work, 0);
+        fprintf(f, "  \"soil_cells\": %ld,\n", q->ncell);
+    }
     /* the settled-equilibrium checks (equilibrium.h): null where they do not apply */
     const wsEquilibrium *q = &m->equilibrium;
     int eq = q->applies && q->settleSeen;

@@ -8,7 +8,7 @@
 
 typedef struct wsOutputFiles {
     char dir[2048];
-    FILE *history, *extra, *strains, *watch;
+    FILE *history, *extra, *strains, *watch, *soil;
     int nframes;
     double *frameTimes;
     double *eps; /* strain scratch (6 per hex) */

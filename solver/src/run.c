@@ -7,6 +7,7 @@
 #include "measure.h"
 #include "model.h"
 #include "output.h"
+#include "soil.h"
 
 wsRunDef wsDefaultRunDef(void)
 {
@@ -73,6 +74,7 @@ wsStatus wsModel_Run(wsModel *m, const wsRunDef *def, wsError *err)
             break;
         }
         wsMeasure_Accumulate(m, n == N);
+        wsSoil_Accumulate(m);
         wsEquilibrium_Record(m, n, N);
         double to = wsWallClock();
         m->prof.measure += to - tm;
