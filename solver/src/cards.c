@@ -256,6 +256,7 @@ wsStatus wsCards_ReadSoil(wsModel *m)
     wsSoilDef k;
     memset(&k, 0, sizeof k);
     k.card = (int)(c - d->cards);
+    k.penaltyGiven = m->contact.penalty > 0.0;
     /* moduli of real soils span k_c 0-1e7 Pa/m^(n-1), k_phi 1e4-1e9 Pa/m^n
      * (Wong, Table 2.3; n 0.2-1.6); beyond 1e12 is a unit slip */
     if ((s = wsCard_Double(d, c, "KC", 1, 0.0, 0.0, 1e12, 0, &k.kc))) return s;

@@ -142,15 +142,23 @@ wsStatus wsSoil_Setup(wsModel *m)
     const wsCard *card = &m->deck.cards[s->def.card];
     s->kb = s->def.kc / s->def.b + s->def.kphi;
     s->tanPhi = tan(s->def.phi);
-    s->cap = c->penalty;
     s->surfaceZ = c->groundZ;
-    /* the stable step counts the contact penalty springs, not the soil's: the
-     * soil must be softer (its loading law is capped by the penalty too) */
-    if (s->def.unload > c->penalty)
-        return wsCard_Error(&m->deck, card,
-                            "UNLOAD_MODULUS of *SOIL (%g Pa/m) exceeds the contact penalty %g Pa/m that the stable "
-                            "step accounts for (give *GROUND a PENALTY of at least it)",
-                            s->def.unload, c->penalty);
+    /* the stable step counts the contact penalty springs, not the soil's, so
+     * the soil must be no stiffer (its loading law is capped by the penalty
+     * too): a default penalty below UNLOAD_MODULUS is raised to it (the
+     * obstacle's springs stiffen with it), a PENALTY given below it is refused */
+    if (s->def.unload > c->penalty) {
+        if (s->def.penaltyGiven)
+            return wsCard_Error(&m->deck, card,
+                                "UNLOAD_MODULUS of *SOIL (%g Pa/m) exceeds the PENALTY of *GROUND (%g Pa/m) that the "
+                                "stable step accounts for",
+                                s->def.unload, c->penalty);
+        double r = s->def.unload / c->penalty;
+        for (int q = 0; q < c->n; ++q) c->k[q] *= r;
+        for (int e = 0; e < c->nface; ++e) c->faceK[e] *= r;
+        c->penalty = s->def.unload;
+    }
+    s->cap = c->penalty;
     if (c->nface == 0) return wsCard_Error(&m->deck, card, "*SOIL needs contact faces (tread shells or hex faces)");
     int n = c->n;
     s->an = wsAlloc((size_t)n * 3, sizeof(double));

@@ -15,6 +15,7 @@ typedef struct wsSoilDef {
     double unload;         /* unloading / reloading stiffness (Pa/m) */
     double cell;           /* cell size h of the height field (m), 0: half the tread faces' shorter side */
     int card;              /* index of the card in the deck (for setup errors) */
+    int penaltyGiven;      /* *GROUND gave PENALTY */
 } wsSoilDef;
 
 /* One cell of the height field (centre ((ix + 1/2) h, (iy + 1/2) h)): the

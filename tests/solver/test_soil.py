@@ -38,11 +38,12 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-from lunarwheel.system.parameters import model_parameters
-from lunarwheel.system.terramechanics import compaction_resistance, sinkage
 from scipy.integrate import quad
 from wheel_model import wheel_mesh
 from wsharness import Mesh, box_mesh, isotropic, run_wheelsim, write_case
+
+from lunarwheel.system.parameters import model_parameters
+from lunarwheel.system.terramechanics import compaction_resistance, sinkage
 
 SOIL = model_parameters()["soil"]  # Table 4-5, SI, phi in rad
 UNLOAD = 4e8  # Pa/m: stiff unloading, so the rim's rear rebounds by 0.06 mm only
@@ -139,8 +140,7 @@ def roll(case, load, width, slip, cohesion=None, phi=None, omega=2.0, name="case
         + f"*GROUND, Z=0.0, MU=0.3, PENALTY={PENALTY:.17g}\n*CONTACT, NSET=TREAD\n"
         + soil_card(width, cohesion=cohesion, phi=phi)
         + f"*CONTROL, SETTLE_TIME=0.5, DRIVE_TIME={drive:.17g}, DAMPING=100.0, CONTACT_FACTOR=2, "
-        "EQUILIBRIUM_CHECK=NO\n"
-        + f"*OUTPUT, HISTORY_DT=0.005, OBJECTIVE_START={0.6 * drive:.17g}\n"
+        "EQUILIBRIUM_CHECK=NO\n" + f"*OUTPUT, HISTORY_DT=0.005, OBJECTIVE_START={0.6 * drive:.17g}\n"
     )
     return case(rigid_ring(width), body, name=name)
 
@@ -263,7 +263,7 @@ BASE = {
         ({"K": "0"}, "K of *SOIL must be in (0"),
         ({"B": None}, "*SOIL needs B="),
         ({"UNLOAD_MODULUS": "-4e7"}, "UNLOAD_MODULUS of *SOIL must be in (0"),
-        ({"UNLOAD_MODULUS": "1e13"}, "exceeds the contact penalty"),
+        ({"UNLOAD_MODULUS": "2e9"}, "exceeds the PENALTY of *GROUND"),
         ({"KC": "0", "KPHI": "0"}, "carries no pressure"),
         ({"FOO": "1"}, "FOO"),
     ],
@@ -274,7 +274,7 @@ def test_bad_soil_parameters_are_refused_with_the_line(wheelsim, tmp_path, edit,
     mesh = box_mesh(n=(1, 1, 1), size=(0.1, 0.1, 0.01))
     body = (
         isotropic("M", 1e8, 0.3, 1000.0)
-        + "*SOLID SECTION, ELSET=SOLID, MATERIAL=M\n*GROUND, Z=0.0, MU=0.3\n*CONTACT, NSET=ZMIN\n"
+        + "*SOLID SECTION, ELSET=SOLID, MATERIAL=M\n*GROUND, Z=0.0, MU=0.3, PENALTY=1e9\n*CONTACT, NSET=ZMIN\n"
         + card
         + "\n*CONTROL, SETTLE_TIME=0.01\n"
     )

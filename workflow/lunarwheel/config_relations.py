@@ -13,7 +13,8 @@ component
     ``geometry.D_h < geometry.D_w``; ``mesh.radial`` a multiple of ``layers``; every
     ``design_space`` bound pair lower < upper; every ``tradeoffs`` weight triple sums to 1
     (eq 6.4); ``algorithm.evaluations >= algorithm.population``; ``hypervolume_reference``
-    has one value per objective of the ``evaluator``; per scenario: a non-zero hub
+    has one value per objective of the ``evaluator``; per scenario: a ``ground`` that is
+    implemented (not yet ``continuum``), a non-zero hub
     velocity (``vx``, ``vy``) whose drive (``drive_distance``, ``time_compression``) lasts
     at most the solver's longest DRIVE_TIME, ``obstacle_edge_radius <= obstacle_height`` and, with an
     explicit geometry, ``obstacle_height`` below the axle (``D_w / 2``); with mass scaling
@@ -172,6 +173,10 @@ def component_violations(section: dict) -> list[tuple[str, str]]:
     simulation = section["simulation"]
     for name, scenario in section["scenarios"].items():
         key = f"scenarios.{name}"
+        if scenario["ground"] == "continuum":
+            found.append(
+                (f"{key}.ground", "continuum (Drucker-Prager regolith) is not implemented yet: rigid or terramechanics")
+            )
         if scenario["vx"] == 0.0 and scenario["vy"] == 0.0:
             found.append((f"{key}.vx", f"the drive needs a hub velocity: component.{key}.vx and .vy are both 0"))
             continue

@@ -12,9 +12,11 @@ from lunarwheel.component.settings import (
     defining_settings,
     fingerprint,
     n_generations,
+    with_system_soil,
 )
 
-COMPONENT = component_settings(config.get("component"))
+# the terramechanics ground's soil is the system level's (Table 4-5) of the same config
+COMPONENT = component_settings(with_system_soil(config.get("component"), config["system"]["environment"]))
 COMPONENT_FINGERPRINT = fingerprint(COMPONENT)
 COMPONENT_EVALUATOR = evaluator_for(COMPONENT)
 

@@ -201,6 +201,43 @@ properties:
         $ref: "#/$defs/scenario"
         description: Drive over a step; gives the RMS contact area and the maximum torsion.
         default: {load: 490.5, omega: 0.29, vx: 0.1, vy: 0.0, mu: 0.3, obstacle_height: 0.03, drive_distance: 0.2}
+  soil:
+    type: object
+    additionalProperties: false
+    description: >
+      The terramechanics ground of the scenarios with ground terramechanics (solver/DECK.md,
+      *SOIL). The Bekker, Janosi-Hanamoto and cohesion values are the system level's (Table
+      4-5, system.environment): the workflow copies them here from the same config, so they
+      are not given in this section; the defaults below are the system level's defaults,
+      for the component stage run on its own.
+    default: {}
+    properties:
+      cohesion: {type: number, minimum: 0, maximum: 1.0e+6, description: "Soil cohesion c (Pa), system.environment.cohesion.", default: 170.0}
+      friction_angle_deg: {type: number, minimum: 0, exclusiveMaximum: 90, description: "Internal friction angle phi (deg), system.environment.friction_angle_deg.", default: 37.0}
+      sinkage_exponent: {type: number, exclusiveMinimum: 0, maximum: 3, description: "Bekker sinkage exponent n (-), system.environment.sinkage_exponent.", default: 1.0}
+      k_c: {type: number, minimum: 0, maximum: 1.0e+8, description: "Bekker cohesive modulus k_c (Pa/m^(n-1)), system.environment.k_c.", default: 1400.0}
+      k_phi: {type: number, exclusiveMinimum: 0, maximum: 1.0e+10, description: "Bekker frictional modulus k_phi (Pa/m^n), system.environment.k_phi.", default: 820000.0}
+      shear_modulus_k: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: "Janosi-Hanamoto shear deformation modulus K (m), system.environment.shear_modulus_k.", default: 0.02}
+      unload_modulus:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e+12
+        description: >
+          Slope of the soil's elastic unloading and reloading below its plastic sinkage
+          (Pa/m); not in Table 4-5. Wong's k_u = k_0 + A_u z_max for dry sands gives 1e7 to
+          1e8 Pa/m at the thesis wheel's 2-3 cm of sinkage; 4e7 is about 50 times the virgin
+          curve's slope k_c / b + k_phi.
+        default: 4.0e+7
+      bekker_length:
+        type: number
+        minimum: 0
+        maximum: 100
+        description: >
+          The length b of Bekker's k_c / b (m); 0 takes the wheel width b_w (Bekker's plate
+          width). The system level's eq 4.8 writes the contact length L_w instead; with
+          Table 4-5's k_c (1400) against k_phi (820000) the two differ by under 1 % in
+          k_c / b + k_phi.
+        default: 0.0
   simulation:
     type: object
     additionalProperties: false
@@ -476,3 +513,13 @@ $defs:
         maximum: 100
         description: Distance the hub travels in the drive phase (m).
         default: 0.1
+      ground:
+        type: string
+        enum: [rigid, terramechanics, continuum]
+        description: >
+          The ground under the wheel: rigid (the plane z = 0, penalty contact with Coulomb
+          friction mu), terramechanics (wheelsim's *SOIL: a Bekker-Wong / Janosi-Hanamoto
+          height field with the soil of component.soil, which is the system level's Table
+          4-5 soil; mu then acts on the step only) or continuum (a Drucker-Prager regolith:
+          not implemented yet, refused).
+        default: rigid

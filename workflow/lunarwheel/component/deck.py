@@ -17,6 +17,9 @@ Physics choices (all config values, defaults in ``component.schema.yaml``):
   2, 3 in the reference configuration.
 - time compression c: the drive's spin rate and velocities are multiplied by c and the
   drive time divided by c (same distance, same slip ratio); the settle time is as given.
+- the ground: ``rigid`` (the plane z = 0) or ``terramechanics`` (``*SOIL`` on that plane,
+  with the system level's soil from ``settings["soil"]``; Bekker's b is the wheel width
+  unless ``soil.bekker_length`` gives one; the friction angle in radians as every deck angle).
 - the step (obstacle scenario) has its front face ``obstacle_clearance`` ahead of the
   point where the undeformed tread crosses the step's height; its edge is rounded to
   ``obstacle_edge_radius`` (a sharp edge lets the penalty-penetrating tread hook under it).
@@ -33,6 +36,7 @@ __all__ = [
     "scenario_motion",
     "obstacle_position",
     "contact_factor",
+    "soil_card",
     "drive_cards",
     "deck_text",
 ]
@@ -85,15 +89,37 @@ def contact_factor(simulation: dict, scenario: dict) -> float:
     return simulation["contact_factor"] * (2.0 if scenario["obstacle_height"] > 0.0 else 1.0)
 
 
+def soil_card(soil: dict, geometry: dict) -> str:
+    """The ``*SOIL`` card of the terramechanics ground (solver/DECK.md): ``soil`` is the
+    component settings' ``soil`` block, ``geometry`` needs ``b_w`` (m)."""
+    length = soil["bekker_length"] if soil["bekker_length"] > 0.0 else geometry["b_w"]
+    return (
+        f"*SOIL, KC={_num(soil['k_c'])}, KPHI={_num(soil['k_phi'])}, N={_num(soil['sinkage_exponent'])}, "
+        f"B={_num(length)}, COHESION={_num(soil['cohesion'])}, PHI={_num(math.radians(soil['friction_angle_deg']))}, "
+        f"K={_num(soil['shear_modulus_k'])}, UNLOAD_MODULUS={_num(soil['unload_modulus'])}"
+    )
+
+
 def drive_cards(
-    scenario: dict, simulation: dict, geometry: dict, strain_interval: float | None = None, frames: int = 0
+    scenario: dict,
+    simulation: dict,
+    geometry: dict,
+    strain_interval: float | None = None,
+    frames: int = 0,
+    soil: dict | None = None,
 ) -> list[str]:
     """The cards after the wheel's materials: hub, ground, step, contact, control, output.
 
     Every deck of a scenario ends with these, the homogeneous evaluation's and the lattice
     wheel's alike (:mod:`lunarwheel.verification.deck`), so two wheels in one scenario differ
-    only in what fills the annulus. ``geometry`` needs ``D_w`` and ``ground_gap``.
+    only in what fills the annulus. ``geometry`` needs ``D_w``, ``b_w`` and ``ground_gap``;
+    ``soil`` (the settings' ``soil`` block) is needed by a scenario on terramechanics ground.
     """
+    ground = scenario.get("ground", "rigid")
+    if ground not in ("rigid", "terramechanics"):
+        raise ValueError(f"ground {ground!r} is not implemented yet: rigid or terramechanics")
+    if ground == "terramechanics" and soil is None:
+        raise ValueError("a scenario on terramechanics ground needs the settings' soil block")
     motion = scenario_motion(scenario, simulation)
     total = simulation["settle_time"] + motion["drive_time"]
     lines = [
@@ -109,6 +135,8 @@ def drive_cards(
             f"RADIUS={_num(scenario['obstacle_edge_radius'])}"
         )
     lines.append("*CONTACT, NSET=TREAD")
+    if ground == "terramechanics":
+        lines.append(soil_card(soil, geometry))
     control = (
         f"*CONTROL, SETTLE_TIME={_num(simulation['settle_time'])}, DRIVE_TIME={_num(motion['drive_time'])}, "
         f"DAMPING={_num(simulation['settle_damping'])}, DRIVE_DAMPING={_num(simulation['drive_damping'])}, "
@@ -179,5 +207,5 @@ def deck_text(
             f"{_num(band['E'])}, {_num(band['nu'])}, {_num(band['density'])}",
             f"*SHELL SECTION, ELSET=BAND, MATERIAL=BAND, THICKNESS={_num(band['thickness'])}",
         ]
-    lines += drive_cards(scenario, simulation, geometry, strain_interval, frames)
+    lines += drive_cards(scenario, simulation, geometry, strain_interval, frames, settings.get("soil"))
     return "\n".join(lines) + "\n"

@@ -20,6 +20,8 @@ __all__ = [
     "SCHEMA_PATH",
     "ComponentConfigError",
     "component_settings",
+    "SYSTEM_SOIL_KEYS",
+    "with_system_soil",
     "n_generations",
     "defining_settings",
     "fingerprint",
@@ -61,6 +63,41 @@ def component_settings(section: dict | None) -> dict:
         return validate_section(section, "component")
     except ConfigError as error:
         raise ComponentConfigError(str(error)) from None
+
+
+#: The keys of ``component.soil`` that are the system level's soil (Table 4-5), copied
+#: from ``system.environment`` of the same config by :func:`with_system_soil`.
+SYSTEM_SOIL_KEYS = ("cohesion", "friction_angle_deg", "sinkage_exponent", "k_c", "k_phi", "shear_modulus_k")
+
+
+def with_system_soil(section: dict | None, environment: dict) -> dict:
+    """The component section with ``soil``'s Table 4-5 values from the system level.
+
+    Parameters
+    ----------
+    section : dict or None
+        The config's ``component`` section (as given, or with its defaults filled).
+    environment : dict
+        The filled ``system.environment`` section of the same config.
+
+    Raises
+    ------
+    ComponentConfigError
+        If ``component.soil`` sets one of :data:`SYSTEM_SOIL_KEYS` to a value other than
+        its default and the system level's: the terramechanics ground is the soil the
+        system level designs the wheel for, set in ``system.environment``.
+    """
+    defaults = validate_section({}, "component")["soil"]
+    section = copy.deepcopy(section) if section else {}
+    soil = section.setdefault("soil", {})
+    for key in SYSTEM_SOIL_KEYS:
+        if key in soil and soil[key] != defaults[key] and soil[key] != environment[key]:
+            raise ComponentConfigError(
+                f"config key 'component.soil.{key}': {soil[key]} differs from system.environment.{key} = "
+                f"{environment[key]}; the terramechanics ground takes the system level's soil, set it there"
+            )
+        soil[key] = environment[key]
+    return section
 
 
 def n_generations(settings: dict) -> int:

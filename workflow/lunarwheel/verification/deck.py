@@ -87,5 +87,5 @@ def lattice_deck_text(
     ]
     if len(wheel.mesh.point_sets["STRUT_TREAD"]):
         lines.append("*TIE, NSET=STRUT_TREAD, ELSET=BAND")
-    lines += drive_cards(scenario, simulation, geometry, frames=frames)
+    lines += drive_cards(scenario, simulation, geometry, frames=frames, soil=component_settings.get("soil"))
     return "\n".join(lines) + "\n"
