@@ -32,6 +32,10 @@
 #include "la.h"
 #include "measure.h"
 
+/* cells are indexed by int: a point farther than this many cells from the
+ * origin is beyond the height field (no record, not painted) */
+#define WS_SOIL_MAX_INDEX 1e9
+
 /* splitmix64's finaliser: every bit of both indices reaches the low bits */
 static uint64_t cellHash(int ix, int iy)
 {
@@ -102,6 +106,7 @@ static double cellRecord(const wsSoil *s, int ix, int iy)
 static double recordAt(const wsSoil *s, double x, double y)
 {
     double h = s->def.cell, u = x / h - 0.5, v = y / h - 0.5, iu = floor(u), iv = floor(v);
+    if (!(fabs(iu) < WS_SOIL_MAX_INDEX && fabs(iv) < WS_SOIL_MAX_INDEX)) return 0.0; /* beyond the field */
     double fu = u - iu, fv = v - iv;
     int i = (int)iu, j = (int)iv;
     return (1.0 - fu) * ((1.0 - fv) * cellRecord(s, i, j) + fv * cellRecord(s, i, j + 1)) +
@@ -117,8 +122,11 @@ static void paintTriangle(wsSoil *s, const double P[3][3])
     double y0 = fmin(P[0][1], fmin(P[1][1], P[2][1])), y1 = fmax(P[0][1], fmax(P[1][1], P[2][1]));
     double det = (P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[2][0] - P[0][0]) * (P[1][1] - P[0][1]);
     if (!(fabs(det) > 1e-12 * ((x1 - x0) * (y1 - y0) + 1e-300))) return; /* seen edge-on from below */
-    int i0 = (int)ceil(x0 / h - 0.5), i1 = (int)floor(x1 / h - 0.5);
-    int j0 = (int)ceil(y0 / h - 0.5), j1 = (int)floor(y1 / h - 0.5);
+    double u0 = ceil(x0 / h - 0.5), u1 = floor(x1 / h - 0.5), v0 = ceil(y0 / h - 0.5), v1 = floor(y1 / h - 0.5);
+    if (!(fabs(u0) < WS_SOIL_MAX_INDEX && fabs(u1) < WS_SOIL_MAX_INDEX && fabs(v0) < WS_SOIL_MAX_INDEX &&
+          fabs(v1) < WS_SOIL_MAX_INDEX))
+        return; /* beyond the field */
+    int i0 = (int)u0, i1 = (int)u1, j0 = (int)v0, j1 = (int)v1;
     for (int i = i0; i <= i1; ++i)
         for (int j = j0; j <= j1; ++j) {
             double cx = (i + 0.5) * h - P[0][0], cy = (j + 0.5) * h - P[0][1];
@@ -180,7 +188,14 @@ wsStatus wsSoil_Setup(wsModel *m)
         }
         meanShort += lmin / c->nface;
     }
+    if (!(meanShort > 0.0)) return wsCard_Error(&m->deck, card, "*SOIL needs contact faces of a non-zero size");
     if (!(s->def.cell > 0.0)) s->def.cell = 0.5 * meanShort;
+    /* a face is painted cell by cell: a hundredth of its side is already
+     * 1e4 cells a face */
+    if (s->def.cell < 0.01 * meanShort)
+        return wsCard_Error(&m->deck, card,
+                            "CELL of *SOIL (%g m) is below a hundredth of the contact faces' mean shorter side (%g m)",
+                            s->def.cell, meanShort);
     /* travel: the hub's prescribed horizontal velocity, else its rolling direction */
     s->travel[0] = 1.0;
     s->travel[1] = 0.0;

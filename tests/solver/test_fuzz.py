@@ -1,7 +1,7 @@
 """Robustness: mutated and truncated decks never crash, hang or leak the solver.
 
 Seeded fuzzing of small valid decks (hexahedra, shells and beams; hub, ground, obstacle,
-supports and loads) against the AddressSanitizer/LeakSanitizer build: lines deleted,
+terramechanics soil, supports and loads) against the AddressSanitizer/LeakSanitizer build: lines deleted,
 duplicated, swapped; characters flipped; files truncated; numbers replaced by huge,
 negative, zero, NaN or malformed values; includes pointing nowhere; unknown keywords;
 long lines and binary junk. Every run must end with exit 0, 2 or 3 within the timeout, put
@@ -91,6 +91,28 @@ def _tied_case():
     return mesh, body
 
 
+def _soil_case():
+    """The tied shell layer pressed into the terramechanics ground while it slides."""
+    mesh = tied_plate_bar(bottom=True)
+    body = "\n".join(
+        [
+            isotropic("SOFT", 1e6, 0.3, 500.0).strip(),
+            isotropic("SKIN", 1e8, 0.3, 500.0).strip(),
+            "*SOLID SECTION, ELSET=BAR, MATERIAL=SOFT",
+            "*SHELL SECTION, ELSET=PLATE, MATERIAL=SKIN, THICKNESS=0.001",
+            "*TIE, NSET=PLATE_NODES, ELSET=BAR, TOLERANCE=0.001",
+            "*GROUND, Z=0.0, MU=0.3",
+            "*CONTACT, NSET=PLATE_NODES",
+            "*SOIL, KC=1400, KPHI=820000, N=1.0, B=0.04, COHESION=170, PHI=0.6458, K=0.02, UNLOAD_MODULUS=4e7",
+            "*CLOAD, NSET=XMAX, DOF=3, FORCE=-1.0, RAMP=0.001",
+            "*INITIAL VELOCITY, NSET=ALL, VX=0.1",
+            "*CONTROL, SETTLE_TIME=0.002, DRIVE_TIME=0.002, DAMPING=10.0, GRAVITY=9.81, MAX_STEPS=20000, EQUILIBRIUM_CHECK=NO",
+            "*OUTPUT, HISTORY_DT=0.0005, NODES=YES, WATCH=XMAX",
+        ]
+    )
+    return mesh, body
+
+
 def _wheel_case():
     """A tiny wheel through the obstacle scenario (the campaign's deck shape)."""
     wheel = wheel_mesh(n_radial=1, n_circ=12, n_axial=1)
@@ -158,6 +180,8 @@ KEYWORDS = [
     "*TIE, NSET=ALL, ELSET=SOLID",
     "*TIE, NSET=PLATE_NODES, ELSET=PLATE",
     "*TIE, NSET=ZMIN, ELSET=BAR, TOLERANCE=1e9",
+    "*SOIL, KC=1, KPHI=1, N=1, B=1, K=1, UNLOAD_MODULUS=1",
+    "*SOIL, KC=0, KPHI=1e12, N=3, B=1e-9, K=10, UNLOAD_MODULUS=1e15, CELL=1e-9",
 ]
 
 
@@ -315,7 +339,7 @@ def _problem(returncode, stderr):
 
 def test_fuzzed_decks_fail_cleanly(wheelsim_asan, tmp_path):
     rng = np.random.default_rng(20261212)
-    bases = [_solid_case(), _shell_beam_case(), _tied_case(), _wheel_case()]
+    bases = [_solid_case(), _shell_beam_case(), _tied_case(), _wheel_case(), _soil_case()]
     folders = [_prepare(tmp_path, i, rng, bases) for i in range(N_CASES)]
     # Both base decks must be valid, so the mutations start from runs that succeed.
     for i, (mesh, body) in enumerate(bases):

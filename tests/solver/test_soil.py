@@ -265,6 +265,7 @@ BASE = {
         ({"UNLOAD_MODULUS": "-4e7"}, "UNLOAD_MODULUS of *SOIL must be in (0"),
         ({"UNLOAD_MODULUS": "2e9"}, "exceeds the PENALTY of *GROUND"),
         ({"KC": "0", "KPHI": "0"}, "carries no pressure"),
+        ({"CELL": "1e-6"}, "CELL of *SOIL (1e-06 m) is below a hundredth"),
         ({"FOO": "1"}, "FOO"),
     ],
 )
