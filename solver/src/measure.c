@@ -86,8 +86,8 @@ int wsMeasure_CheckEnergy(wsModel *m, long n)
         return 1;
     }
     if (n == 0) m->e0 = total;
-    m->energyRef =
-        fmax(m->energyRef, fmax(fmax(m->ke, m->ie), fmax(fabs(m->work), m->dampE + m->fricE + m->contactDampE + soilE)));
+    m->energyRef = fmax(m->energyRef,
+                        fmax(fmax(m->ke, m->ie), fmax(fabs(m->work), m->dampE + m->fricE + m->contactDampE + soilE)));
     m->energyError = m->energyRef > 0.0 ? fabs(total - m->e0) / m->energyRef : 0.0;
     m->energyErrorPeak = fmax(m->energyErrorPeak, fabs(total - m->e0));
     /* runaway: the error is large even against all the energy that flowed in

@@ -346,7 +346,8 @@ wsStatus wsOutput_Close(wsOutputFiles *o, const wsModel *m, int failed, double w
          * the drive, or the last step's figures without a drive */
         const wsSoil *q = m->soil;
         double nq = (double)q->nMeasured, z = q->nMeasured ? q->sumSinkage / nq : q->sinkage;
-        double r = q->nMeasured ? q->sumResistance / nq : q->resistance, t = q->nMeasured ? q->sumThrust / nq : q->thrust;
+        double r = q->nMeasured ? q->sumResistance / nq : q->resistance,
+               t = q->nMeasured ? q->sumThrust / nq : q->thrust;
         jnum(f, "sinkage", z, 0);
         jnum(f, "motion_resistance", r, 0);
         jnum(f, "thrust", t, 0);

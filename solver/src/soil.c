@@ -223,10 +223,7 @@ wsStatus wsSoil_Setup(wsModel *m)
 
 /* p on the virgin loading curve, capped by the penalty's p = P d (for n < 1
  * the curve's slope is unbounded at d = 0; the stable step bounds P). */
-static double loadingPressure(const wsSoil *s, double d)
-{
-    return fmin(s->kb * pow(d, s->def.n), s->cap * d);
-}
+static double loadingPressure(const wsSoil *s, double d) { return fmin(s->kb * pow(d, s->def.n), s->cap * d); }
 
 void wsSoil_Apply(wsModel *m, double dt, double ftot[3])
 {

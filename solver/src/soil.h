@@ -27,13 +27,13 @@ typedef struct wsSoilCell {
 
 typedef struct wsSoil {
     wsSoilDef def;
-    double kb;         /* kc / b + kphi */
-    double tanPhi;     /* tan(phi) */
-    double cap;        /* the contact penalty (Pa/m): the soil's stiffness never exceeds it */
-    double surfaceZ;   /* the original surface: *GROUND's Z */
-    double travel[2];  /* unit direction of travel in x-y (the hub's velocity, else +x) */
-    double radius;     /* rolling radius: the largest reference distance of a tread node from the spin axis */
-    double slip;       /* 1 - v / (omega radius), NAN without a spin */
+    double kb;        /* kc / b + kphi */
+    double tanPhi;    /* tan(phi) */
+    double cap;       /* the contact penalty (Pa/m): the soil's stiffness never exceeds it */
+    double surfaceZ;  /* the original surface: *GROUND's Z */
+    double travel[2]; /* unit direction of travel in x-y (the hub's velocity, else +x) */
+    double radius;    /* rolling radius: the largest reference distance of a tread node from the spin axis */
+    double slip;      /* 1 - v / (omega radius), NAN without a spin */
     /* per contact node (contact slot) */
     double *an;        /* current outward area vector of the node's faces (3 per node, m^2) */
     double *j;         /* accumulated shear displacement in the tread's tangent plane (3 per node, m) */
