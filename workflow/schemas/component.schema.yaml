@@ -521,5 +521,8 @@ $defs:
           friction mu), terramechanics (wheelsim's *SOIL: a Bekker-Wong / Janosi-Hanamoto
           height field with the soil of component.soil, which is the system level's Table
           4-5 soil; mu then acts on the step only) or continuum (a Drucker-Prager regolith:
-          not implemented yet, refused).
+          not implemented yet, refused). The soil is far softer than the rigid plane: give
+          simulation.settle_time long enough for the wheel to sink (on the default campaign's
+          wheel and settle time the maneuver has sunk 11.6 mm when its drive starts and 28 mm
+          at its end), or the measured drive includes the sinking.
         default: rigid
