@@ -5,9 +5,9 @@
  * along its inward normal with
  *   loading   (d >= z_p): p = (k_c / b + k_phi) d^n                (Bekker-Wong)
  *   unloading (d <  z_p): p = p(z_p) - k_u (z_p - d), never pulling
- * where z_p is the plastic record of the cell under the node (the deepest
- * sinkage the soil there was pressed to) and k_u the stated unloading
- * stiffness; and it shears the tread along its tangent plane by
+ * where z_p is the plastic sinkage of the soil under the node (the deepest it
+ * was pressed to) and k_u the stated unloading stiffness; and it shears the
+ * tread along its tangent plane by
  *   tau = (c + p tan phi) (1 - exp(-j / K))                     (Janosi-Hanamoto)
  * against the node's accumulated shear displacement j (Wong's j: the slip of
  * the tread element relative to the soil since it engaged). The pressure on a
@@ -18,12 +18,15 @@
  *
  * The height field: a regular grid of cells of size h, stored sparsely (open
  * addressing on the cell's indices), so the wheel may travel anywhere. After
- * the forces, each pressing node paints the cells of its footprint with its
- * tangent plane's sinkage there, a cell taking the nearest node's value; the
- * record keeps the deepest. A node's own cell is therefore painted by itself
- * only, and the cells between nodes carry the rut that the tread between them
- * pressed (a node sliding back over them in the rear of the patch finds the
- * soil compacted, as it is). */
+ * the forces, every tread face below the surface is painted into the cells
+ * whose centres it covers (two triangles seen from below, the sinkage
+ * interpolated linearly), each cell keeping the deepest: the rut. A node
+ * reads the rut under it bilinearly from the four cell centres around it, and
+ * keeps the deepest sinkage it pressed itself while below the surface (the
+ * interpolation fades at the rut's edge, where the tread's edge nodes stand).
+ * In front of the bottom of a wheel the rut's profile is concave and the
+ * interpolation stays below it, so the nodes there are loading; behind it,
+ * a node rising, or sliding back over soil the tread pressed, is unloading. */
 #include "soil.h"
 #include <math.h>
 #include <stdint.h>
