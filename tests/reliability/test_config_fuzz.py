@@ -37,7 +37,9 @@ from lunarwheel.system.parameters import model_parameters
 
 ROOT = Path(__file__).resolve().parents[2]
 SOLVER = ROOT / "solver" / "build" / "wheelsim"
-CASES = 1000
+# enough cases that at least 250 are accepted with every schema key a mutation target (the
+# terramechanics ground's soil block and scenario ground added refusable keys: 243 of 1000)
+CASES = 1100
 SEED = 20261218
 BASES = [{}] + [yaml.safe_load(path.read_text()) for path in sorted((ROOT / "config").glob("*.yaml"))]
 
