@@ -14,15 +14,15 @@ component
     ``design_space`` bound pair lower < upper; every ``tradeoffs`` weight triple sums to 1
     (eq 6.4); ``algorithm.evaluations >= algorithm.population``; ``hypervolume_reference``
     has one value per objective of the ``evaluator``; with ``tread_band.tied_axial`` the
-    band enabled; per scenario: a non-zero hub velocity (``vx``, ``vy``),
-    ``obstacle_edge_radius <= obstacle_height`` and, with an explicit geometry,
-    ``obstacle_height`` below the axle (``D_w / 2``); per scenario's policy
-    (``quasi_static.<scenario>``): ``ramp + startup`` below ``drive_time`` (the
-    objectives need a measured part), and with mass scaling (``dt > 0``) the run
-    (``settle_time`` + the compressed drive) within ``simulation.max_steps`` steps of
-    ``dt``, and ``dt`` small enough that the solver's MAX_ADDED_MASS (100 times the
-    physical mass, solver/DECK.md) would not refuse the most favourable design of the
-    design space (see :func:`hub_ring_added_mass_ratio`).
+    band enabled; per scenario: a ``ground`` that is implemented (not yet ``continuum``),
+    a non-zero hub velocity (``vx``, ``vy``), ``obstacle_edge_radius <= obstacle_height``
+    and, with an explicit geometry, ``obstacle_height`` below the axle (``D_w / 2``); per
+    scenario's policy (``quasi_static.<scenario>``): ``ramp + startup`` below
+    ``drive_time`` (the objectives need a measured part), and with mass scaling
+    (``dt > 0``) the run (``settle_time`` + the compressed drive) within
+    ``simulation.max_steps`` steps of ``dt``, and ``dt`` small enough that the solver's
+    MAX_ADDED_MASS (100 times the physical mass, solver/DECK.md) would not refuse the most
+    favourable design of the design space (see :func:`hub_ring_added_mass_ratio`).
 system
     ``prospecting.slope_fractions`` one share per ``prospecting.slopes_deg``; the level,
     turn and slope shares sum to 1; every ``bounds`` pair lower <= upper; the smallest hub
@@ -208,6 +208,10 @@ def component_violations(section: dict) -> list[tuple[str, str]]:
         key = f"scenarios.{name}"
         policy_key = f"quasi_static.{name}"
         policy = section["quasi_static"][name]
+        if scenario["ground"] == "continuum":
+            found.append(
+                (f"{key}.ground", "continuum (Drucker-Prager regolith) is not implemented yet: rigid or terramechanics")
+            )
         if scenario["vx"] == 0.0 and scenario["vy"] == 0.0:
             found.append((f"{key}.vx", f"the drive needs a hub velocity: component.{key}.vx and .vy are both 0"))
             continue

@@ -20,6 +20,9 @@ Physics choices (all config values, defaults in ``component.schema.yaml``):
   times divided by it (same path, same slip ratio); the settle time is as given; the
   objectives are measured from (ramp + startup) / K of the drive (OBJECTIVE_START); mass
   scaling to the policy's dt and its drive damping.
+- the ground: ``rigid`` (the plane z = 0) or ``terramechanics`` (``*SOIL`` on that plane,
+  with the system level's soil from ``settings["soil"]``; Bekker's b is the wheel width
+  unless ``soil.bekker_length`` gives one; the friction angle in radians as every deck angle).
 - the step (obstacle scenario) has its front face ``obstacle_clearance`` ahead of the
   point where the undeformed tread crosses the step's height; its edge is rounded to
   ``obstacle_edge_radius`` (a sharp edge lets the penalty-penetrating tread hook under it).
@@ -37,6 +40,7 @@ __all__ = [
     "simulated_time",
     "obstacle_position",
     "contact_factor",
+    "soil_card",
     "drive_cards",
     "deck_text",
 ]
@@ -95,6 +99,17 @@ def contact_factor(simulation: dict, scenario: dict) -> float:
     return simulation["contact_factor"] * (2.0 if scenario["obstacle_height"] > 0.0 else 1.0)
 
 
+def soil_card(soil: dict, geometry: dict) -> str:
+    """The ``*SOIL`` card of the terramechanics ground (solver/DECK.md): ``soil`` is the
+    component settings' ``soil`` block, ``geometry`` needs ``b_w`` (m)."""
+    length = soil["bekker_length"] if soil["bekker_length"] > 0.0 else geometry["b_w"]
+    return (
+        f"*SOIL, KC={_num(soil['k_c'])}, KPHI={_num(soil['k_phi'])}, N={_num(soil['sinkage_exponent'])}, "
+        f"B={_num(length)}, COHESION={_num(soil['cohesion'])}, PHI={_num(math.radians(soil['friction_angle_deg']))}, "
+        f"K={_num(soil['shear_modulus_k'])}, UNLOAD_MODULUS={_num(soil['unload_modulus'])}"
+    )
+
+
 def drive_cards(
     settings: dict, scenario_name: str, geometry: dict, strain_interval: float | None = None, frames: int = 0
 ) -> list[str]:
@@ -103,12 +118,19 @@ def drive_cards(
     Every deck of a scenario ends with these, the homogeneous evaluation's and the lattice
     wheel's alike (:mod:`lunarwheel.verification.deck`), so two wheels in one scenario differ
     only in what fills the annulus. ``settings`` are the validated component settings (the
-    scenario, its quasi-static policy, the shared simulation settings); ``geometry`` needs
-    ``D_w`` and ``ground_gap``.
+    scenario, its quasi-static policy, the shared simulation settings, the ``soil`` block a
+    scenario on terramechanics ground needs); ``geometry`` needs ``D_w``, ``b_w`` and
+    ``ground_gap``.
     """
     scenario = settings["scenarios"][scenario_name]
     policy = settings["quasi_static"][scenario_name]
     simulation = settings["simulation"]
+    soil = settings.get("soil")
+    ground = scenario.get("ground", "rigid")
+    if ground not in ("rigid", "terramechanics"):
+        raise ValueError(f"ground {ground!r} is not implemented yet: rigid or terramechanics")
+    if ground == "terramechanics" and soil is None:
+        raise ValueError("a scenario on terramechanics ground needs the settings' soil block")
     motion = scenario_motion(scenario, policy)
     total = policy["settle_time"] + motion["drive_time"]
     lines = [
@@ -124,6 +146,8 @@ def drive_cards(
             f"RADIUS={_num(scenario['obstacle_edge_radius'])}"
         )
     lines.append("*CONTACT, NSET=TREAD")
+    if ground == "terramechanics":
+        lines.append(soil_card(soil, geometry))
     control = (
         f"*CONTROL, SETTLE_TIME={_num(policy['settle_time'])}, DRIVE_TIME={_num(motion['drive_time'])}, "
         f"DAMPING={_num(simulation['settle_damping'])}, DRIVE_DAMPING={_num(policy['drive_damping'])}, "
