@@ -7,6 +7,7 @@ The campaign is the session fixture of conftest.py (every stage through the work
 
 from __future__ import annotations
 
+import html
 import json
 import re
 import shutil
@@ -17,9 +18,10 @@ import pandas as pd
 import pyarrow.parquet as pq
 import pytest
 import yaml
-from conftest import BIN, CONFIG, snakemake
+from conftest import BIN, CONFIG, ROOT, snakemake
+from parquet_units import CAMPAIGN_TABLES, GENERATION_TABLES, check_campaign
 
-from lunarwheel.columns import CATALOG, column_info
+from lunarwheel.columns import CATALOG
 from lunarwheel.component.progress import progress_line
 from lunarwheel.report.sections import SECTIONS
 from lunarwheel.report.tables import format_value
@@ -92,6 +94,9 @@ def test_page_is_self_contained_small_and_says_what_did_not_run(campaign_dir):
     answer = text.split('<section id="answer">')[1].split("</section>")[0]
     targets = json.loads((campaign_dir / "system" / "targets.json").read_text())
     assert format_value(targets["D_w"]) in answer and "cubic" in answer and "SS304" in answer
+    # not verified: one line says so and how to verify it
+    assert "Not verified:</b> the verification stage has not run" in answer
+    assert "<code>snakemake --cores all verify</code>" in answer
 
 
 class _ThesisTables(HTMLParser):
@@ -142,31 +147,14 @@ def test_thesis_tables_carry_the_numbers_the_tests_assert(campaign_dir):
 
 
 def test_every_parquet_carries_units_and_descriptions(campaign_dir):
-    """Each column of each Parquet file of the campaign has its unit and description (pyarrow)."""
-    tables = {
-        "system/optima.parquet": "system/optima",
-        "system/fronts.parquet": "system/fronts",
-        "system/sweeps.parquet": "system/sweeps",
-        "component/gen_000/population.parquet": "component/population",
-        "component/gen_000/objectives.parquet": "component/objectives",
-        "component/archive.parquet": "component/archive",
-        "component/pareto.parquet": "component/pareto",
-        "component/tradeoffs/selected.parquet": "component/selected",
-        "component/tradeoffs.parquet": "component/tradeoffs",
-        "cells/cells.parquet": "cells/cells",
-        "thesis_comparison.parquet": "thesis_comparison",
-    }
-    written = {p.relative_to(campaign_dir).as_posix() for p in campaign_dir.rglob("*.parquet")}
-    assert {name for name in written if "gen_" not in name} <= set(tables), "a Parquet file the catalog does not know"
-    for name, table in tables.items():
-        schema = pq.read_schema(campaign_dir / name)
-        assert schema.metadata[b"lunarwheel.table"] == table.encode()
-        for field in schema:
-            metadata = field.metadata or {}
-            assert b"unit" in metadata and metadata[b"description"], f"{name}: column {field.name} has no unit"
-            assert (metadata[b"unit"].decode(), metadata[b"description"].decode()) == column_info(table, field.name)
+    """Each column of each Parquet file of the campaign has its unit and description, read
+    by pyarrow and by DuckDB (parquet_units.py)."""
+    checked = check_campaign(campaign_dir)
+    expected = set(CAMPAIGN_TABLES) - {"verify/errors.parquet"}  # the verification stage is not run here
+    assert {name for name in checked if "gen_" not in name} == expected
+    assert {"component/gen_000/population.parquet", "component/gen_000/objectives.parquet"} <= set(checked)
     assert pq.read_schema(campaign_dir / "system/optima.parquet").field("K_V").metadata[b"unit"] == b"N/m"
-    assert set(CATALOG) >= set(tables.values())
+    assert set(CATALOG) >= set(CAMPAIGN_TABLES.values()) | set(GENERATION_TABLES.values())
 
 
 def test_progress_counts_and_the_line_of_each_generation(campaign_dir):
@@ -207,12 +195,25 @@ def test_lunarwheel_report_rebuilds_the_page_from_the_folder_alone(campaign_dir,
     assert stamp.sub("", rebuilt) == stamp.sub("", original)
 
 
-def test_snakemake_report_builds_with_every_figure(workflow_folder):
+def test_snakemake_report_builds_with_every_figure_and_its_caption(workflow_folder):
+    """`snakemake --report` of the same run holds every figure the stages drew, each with its
+    caption (workflow/report/<figure>.rst, rendered into the report's page)."""
     snakemake(workflow_folder, "--report", "snakemake-report.zip")
     import zipfile
 
     with zipfile.ZipFile(workflow_folder / "snakemake-report.zip") as archive:
         names = archive.namelist()
+        text = " ".join(
+            archive.read(name).decode("utf-8", "replace") for name in names if name.endswith((".html", ".js", ".json"))
+        )
     config = yaml.safe_load((workflow_folder / "config.yaml").read_text())
-    figures = {p.name for p in (workflow_folder / "results" / config["campaign"]).rglob("figures/*.png")}
-    assert figures and all(any(name.endswith(figure) for name in names) for figure in figures), (figures, names[:40])
+    figures = sorted((workflow_folder / "results" / config["campaign"]).rglob("figures/*.png"))
+    assert len(figures) >= 14
+    captions = ROOT / "workflow" / "report"
+    for figure in figures:
+        assert any(name.endswith(figure.name) for name in names), (figure.name, names[:40])
+        stem = ("verify_" if figure.parent.parent.name == "verify" else "") + figure.stem
+        caption = (captions / f"{stem}.rst").read_text()
+        # The caption's first words as the report's HTML carries them (rst rendered, escaped).
+        words = " ".join(caption.split()[:6])
+        assert html.escape(words, quote=False) in text or words in text, (figure.name, words)

@@ -147,3 +147,34 @@ def test_bad_wheels_are_refused():
         build_lattice_wheel(GEOMETRY, [CELLS["fcc"]] * 2, "cartesian")
     with pytest.raises(ValueError, match="layer 1 is .* larger"):
         build_lattice_wheel(GEOMETRY, [lt.cubic(0.2, 1e-3)], "cylindrical")
+
+
+def test_struts_split_into_elements_on_a_half_sine_bow():
+    """Four elements per strut: the same struts and end sets, inner nodes off the chord by
+    ``a0 sin(pi s)`` normal to it, element sets holding every element of their struts."""
+    cell = lt.cubic(0.03, 3.5e-4)
+    one = build_lattice_wheel(GEOMETRY, [cell], "cylindrical", (64, 8))
+    four = build_lattice_wheel(GEOMETRY, [cell], "cylindrical", (64, 8), segments=4, imperfection=1e-3)
+    assert len(four.strut_ends) == len(one.struts) and len(four.struts) == 4 * len(one.struts)
+    assert np.array_equal(four.strut_ends, one.struts)
+    for name in ("HUB", "TREAD", "STRUT_TREAD"):
+        assert np.array_equal(four.mesh.point_sets[name], one.mesh.point_sets[name])
+    assert four.whole_strut_lengths() == pytest.approx(one.strut_lengths(), rel=1e-12)
+    p = four.mesh.points
+    a, b = p[four.strut_ends[:, 0]], p[four.strut_ends[:, 1]]
+    chain = four.struts.reshape(-1, 4, 2)
+    assert np.array_equal(chain[:, 0, 0], four.strut_ends[:, 0]) and np.array_equal(
+        chain[:, -1, 1], four.strut_ends[:, 1]
+    )
+    assert np.array_equal(chain[:, 1:, 0], chain[:, :-1, 1])  # consecutive elements share their node
+    length = np.linalg.norm(b - a, axis=1)
+    for j, s in enumerate((0.25, 0.5, 0.75)):
+        offset = p[chain[:, j, 1]] - (a + s * (b - a))
+        assert np.linalg.norm(offset, axis=1) == pytest.approx(1e-3 * length * np.sin(np.pi * s), rel=1e-9)
+        assert np.abs(np.einsum("ij,ij->i", offset, b - a)) == pytest.approx(0.0, abs=1e-15)
+    members = np.sort(np.concatenate([m[0] for n, m in four.mesh.cell_sets.items() if n != "BAND"]))
+    assert np.array_equal(members, np.arange(len(four.struts)))
+    assert np.array_equal(four.strut_index, one.strut_index[four.element_strut])
+    _check_connected(four)
+    with pytest.raises(ValueError, match="segments must be a whole number >= 1"):
+        build_lattice_wheel(GEOMETRY, [cell], "cylindrical", (64, 8), segments=0)

@@ -7,8 +7,10 @@ objectives the scenario defines, errors that follow from them and from the input
 utilisations from the frames, counts that match the mesh, and one-line errors on bad input.
 """
 
+import importlib.util
 import json
 import math
+from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -93,6 +95,28 @@ def test_counts_utilisation_and_frames(verified):
         assert r["steps"] > 0 and r["wall_time_s"] > 0
 
 
+def test_struts_are_subdivided_and_their_buckling_read_from_the_direct_model(verified):
+    _, table = verified
+    for _, r in table.iterrows():
+        assert r["strut_elements"] == 4 and r["imperfection"] == 1e-3  # the schema's defaults
+        assert r["n_nodes"] > 3 * r["n_struts"]  # three inner nodes per strut
+        assert r["buckling_strut"].startswith("S1_") and r["buckled_struts"] >= 0
+        # the peak strut's bow over its initial bow: at least its own (>= 1 / (1 - P / P_cr))
+        assert r["buckling_bow"] > 0 and math.isfinite(r["buckling_bow"])
+        assert r["cell_buckling_utilisation"] == pytest.approx(0.2)
+
+
+def test_errors_parquet_carries_units_and_descriptions(verified):
+    """Every column of errors.parquet described, read by pyarrow and DuckDB (the report's checker)."""
+    spec = importlib.util.spec_from_file_location(
+        "parquet_units", Path(__file__).parents[1] / "report" / "parquet_units.py"
+    )
+    units = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(units)
+    folder, table = verified
+    assert units.check_units(folder / "errors.parquet", "verify/errors") == len(table.columns)
+
+
 def test_plots_are_drawn(verified, tmp_path):
     folder, _ = verified
     objectives, system = tmp_path / "objectives.png", tmp_path / "system.png"
@@ -135,3 +159,45 @@ def test_select_cells_takes_the_smallest_e_s_of_the_feasible_full_fits():
     assert list(zip(pick["tradeoff"], pick["cell"])) == [("ML", "fcc"), ("MT", "cubic")]
     assert list(select_cells(cells, 2)["cell"]) == ["fcc", "cubic", "cubic"]
     assert list(select_cells(cells, 2, ["cubic"])["e_s"]) == [0.3, 0.5]
+
+
+def test_the_reports_answer_gives_the_verified_objectives_and_margins(verified, tmp_path):
+    """The page's answer, from a results folder holding the tiny campaign's hand-offs and its
+    errors.parquet: the recommended wheel's verified objectives are the lattice runs', its
+    e_k and lattice / target follow from them, its strut margins are the runs' peaks."""
+    from lunarwheel.report.campaign import read_campaign
+    from lunarwheel.report.sections import section_answer, section_verification
+    from lunarwheel.report.tables import format_value
+
+    folder, table = verified
+    paths = write_tiny_campaign(tmp_path / "inputs")
+    campaign = tmp_path / "results" / "tiny"
+    for stage in ("system", "component", "cells", "verify"):
+        (campaign / stage).mkdir(parents=True)
+    targets = {**TARGETS, "objective": "f7", "reading": "reconstructed", "objective_reason": "the tiny case"}
+    (campaign / "system" / "targets.json").write_text(json.dumps(targets))
+    pd.read_parquet(paths["tradeoffs.parquet"]).to_parquet(campaign / "component" / "tradeoffs.parquet")
+    cells = pd.read_parquet(paths["cells.parquet"]).assign(model="closed_form", mean_abs_error=0.5)
+    cells.to_parquet(campaign / "cells" / "cells.parquet")
+    (campaign / "verify" / "errors.parquet").write_bytes((folder / "errors.parquet").read_bytes())
+    answer = section_answer(read_campaign(campaign)).body
+    assert "Not verified" not in answer and "Verified: the cubic lattice of SS304" in answer
+    maneuver, obstacle = table.iloc[0], table.iloc[1]
+    lateral = maneuver["max_lateral_deflection"]
+    assert format_value(lateral * 1e3) in answer  # mm
+    assert format_value(100.0 * (lateral / TRADEOFF["max_lateral_deflection"] - 1.0)) in answer  # e_k in %
+    assert format_value(lateral / TARGETS["y_targets"]["lateral_deflection"]) in answer  # lattice / target
+    assert format_value(obstacle["rms_contact_area"]) in answer
+    for row in (maneuver, obstacle):
+        assert format_value(row["buckling_utilisation"]) in answer and str(row["buckling_strut"]) in answer
+        assert format_value(row["yield_utilisation"]) in answer
+    section = section_verification(read_campaign(campaign)).body
+    assert "Table 6-10" in section and "1 lattice wheel" in section
+    # the tiny cell was called feasible: if a strut of it yields or buckles, the section says so
+    over = (table["buckling_utilisation"] > 1.0) | (table["yield_utilisation"] > 1.0)
+    assert ("in the direct model" in section) == bool(over.any())
+    # without errors.parquet the answer says how to verify
+    (campaign / "verify" / "errors.parquet").unlink()
+    answer = section_answer(read_campaign(campaign)).body
+    assert "Not verified:</b> the verification stage has not run" in answer
+    assert "snakemake --cores all verify" in answer and "make verify" in answer

@@ -54,6 +54,8 @@ def write_tiny_campaign(folder):
             "e_s": 0.5,
             "params": json.dumps(CELL_PARAMS),
             "rho_rel": 3 * 5e-4**2 / 0.02**2,
+            "yield_utilisation": 0.1,
+            "buckling_utilisation": 0.2,
         },
         # not verified: infeasible, and a single-property fit
         {

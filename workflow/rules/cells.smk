@@ -26,7 +26,11 @@ rule plot_cells:
     input:
         table="results/{campaign}/cells/cells.parquet",
     output:
-        figure=report("results/{campaign}/cells/figures/cell_errors.png", category="Cells"),
+        figure=report(
+            "results/{campaign}/cells/figures/cell_errors.png",
+            caption="../report/cell_errors.rst",
+            category="Cells",
+        ),
     log:
         "results/{campaign}/logs/plot_cells/plot_cells.log",
     shell:

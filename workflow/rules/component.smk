@@ -255,14 +255,17 @@ rule plot_component:
     output:
         planes=report(
             "results/{campaign}/component/figures/objective_planes.png",
+            caption="../report/objective_planes.rst",
             category="Component level",
         ),
         tradeoffs=report(
             "results/{campaign}/component/figures/tradeoff_objectives.png",
+            caption="../report/tradeoff_objectives.rst",
             category="Component level",
         ),
         hypervolume=report(
             "results/{campaign}/component/figures/hypervolume.png",
+            caption="../report/hypervolume.rst",
             category="Component level",
         ),
     log:

@@ -46,7 +46,10 @@ rule plot_system:
         optima="results/{campaign}/system/optima.parquet",
         sweeps="results/{campaign}/system/sweeps.parquet",
     output:
-        figures=[report(path, category="System level") for path in SYSTEM_FIGURES],
+        figures=[
+            report(path, caption=f"../report/{path.rsplit('/', 1)[1][:-4]}.rst", category="System level")
+            for path in SYSTEM_FIGURES
+        ],
     log:
         "results/{campaign}/logs/plot_system/plot.log",
     params:

@@ -29,10 +29,33 @@ rule plot_verification:
     input:
         errors="results/{campaign}/verify/errors.parquet",
     output:
-        objectives=report("results/{campaign}/verify/figures/objectives.png", category="Verification"),
-        system=report("results/{campaign}/verify/figures/system.png", category="Verification"),
+        objectives=report(
+            "results/{campaign}/verify/figures/objectives.png",
+            caption="../report/verify_objectives.rst",
+            category="Verification",
+        ),
+        system=report(
+            "results/{campaign}/verify/figures/system.png",
+            caption="../report/verify_system.rst",
+            category="Verification",
+        ),
     log:
         "results/{campaign}/logs/plot_verification/plot_verification.log",
     shell:
         "lunarwheel verify plot --errors {input.errors} --objectives {output.objectives} "
         "--system {output.system} > {log} 2>&1"
+
+
+# `snakemake --cores all verify` (`make verify`): the verification stage of the campaign, then
+# the page rebuilt with its section and the recommended wheel's verified objectives. Not in
+# the default targets (verify_helpers.smk): minutes per wheel.
+rule verify:
+    input:
+        verify_final_outputs(config),
+        page=f"results/{config['campaign']}/report.html",
+    log:
+        f"results/{config['campaign']}/logs/verify/report.log",
+    params:
+        campaign_dir=f"results/{config['campaign']}",
+    shell:
+        "lunarwheel report {params.campaign_dir} {input.page} > {log} 2>&1"

@@ -83,6 +83,25 @@ properties:
         exclusiveMinimum: 0
         description: Skin density (kg/m^3).
         default: 905.0
+  strut_elements:
+    type: integer
+    minimum: 1
+    maximum: 16
+    description: >
+      Beam elements per strut (-). One element cannot buckle (its bending is linear and its
+      axial force never turns it sideways); four, with the initial bow below, carry a
+      pin-ended strut's Euler load within a few per cent, so the direct model buckles.
+      Each costs one more node per strut and a shorter stable step.
+    default: 4
+  imperfection:
+    type: number
+    minimum: 0
+    maximum: 0.05
+    description: >
+      Initial bow of every strut (-): its inner nodes lie off the chord on a half sine of
+      this amplitude over the strut length (1e-3: 0.03 mm on a 3 cm strut, within the
+      straightness of a drawn wire), so a compressed strut starts to bend.
+    default: 0.001
   dt:
     type: number
     minimum: 0

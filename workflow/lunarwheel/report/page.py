@@ -23,7 +23,8 @@ caption { text-align: left; font-size: 0.9em; color: #555; }
 figure { display: inline-block; margin: 0.5em; max-width: 540px; vertical-align: top; }
 img { max-width: 540px; border: 1px solid #ddd; } figcaption { font-size: 0.82em; }
 .path { color: #777; font-family: monospace; } .note { color: #555; font-size: 0.88em; }
-.notrun { color: #8a4b00; font-style: italic; } details { margin: 0.4em 0; } summary { cursor: pointer; }
+.notrun { color: #8a4b00; font-style: italic; } .notverified { color: #8a4b00; }
+.warning { color: #a00; font-weight: bold; } details { margin: 0.4em 0; } summary { cursor: pointer; }
 pre { background: #f8f8f8; padding: 0.6em; font-size: 0.78em; max-height: 30em; overflow: auto; }
 .plot3d svg { border: 1px solid #ddd; cursor: grab; background: #fff; }
 """

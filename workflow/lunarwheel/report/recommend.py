@@ -17,13 +17,21 @@ from dataclasses import dataclass
 
 import pandas as pd
 
-__all__ = ["Recommendation", "TARGET_OF_OBJECTIVE", "recommend"]
+__all__ = ["Recommendation", "TARGET_OF_OBJECTIVE", "SCENARIO_OF_OBJECTIVE", "recommend", "verified_rows"]
 
 # tradeoffs.parquet objective -> (targets.json y_targets key, label, unit shown, factor)
 TARGET_OF_OBJECTIVE = {
     "max_lateral_deflection": ("lateral_deflection", "max lateral deflection (q_1)", "mm", 1e3),
     "rms_contact_area": ("contact_area", "RMS contact area (q_2)", "m^2", 1.0),
     "max_torsional_deflection": ("torsional_deflection", "max torsional deflection (q_3)", "deg", 57.29577951308232),
+}
+
+
+# Each objective is measured in one drive scenario (thesis Table 6-1): its row of errors.parquet.
+SCENARIO_OF_OBJECTIVE = {
+    "max_lateral_deflection": "maneuver",
+    "rms_contact_area": "obstacle",
+    "max_torsional_deflection": "obstacle",
 }
 
 
@@ -66,3 +74,16 @@ def recommend(targets, tradeoffs, cells) -> Recommendation:
             f"{best['cell']} of {best['material']} for {tradeoff}, is shown, infeasible"
         )
     return Recommendation(targets, tradeoff, best, design, len(feasible), why)
+
+
+def verified_rows(errors, rec: Recommendation):
+    """The rows of ``verify/errors.parquet`` of the recommended wheel (its trade-off, cell
+    and base material, one per scenario), or None when it was not verified."""
+    if errors is None or rec.cell is None or errors.empty:
+        return None
+    pick = errors[
+        (errors["tradeoff"] == rec.cell["tradeoff"])
+        & (errors["cell"] == rec.cell["cell"])
+        & (errors["material"] == rec.cell["material"])
+    ]
+    return pick if len(pick) else None

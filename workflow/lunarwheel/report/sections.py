@@ -17,7 +17,7 @@ from datetime import UTC, datetime
 import pandas as pd
 
 from .figures import embedded_figure, pareto_3d
-from .recommend import TARGET_OF_OBJECTIVE, recommend
+from .recommend import SCENARIO_OF_OBJECTIVE, TARGET_OF_OBJECTIVE, recommend, verified_rows
 from .tables import Column, format_value, html_table, key_value_table
 
 __all__ = ["Section", "SECTIONS", "build_sections"]
@@ -146,7 +146,125 @@ def section_answer(campaign) -> Section:
         )
     elif rec.design is not None:
         parts.append(_p("The campaign's evaluator gives no wheel objectives to set against the targets.", "note"))
+    if rec.cell is not None:
+        parts.append(_verified_answer(campaign, rec))
     return Section("answer", "The recommended wheel", "\n".join(parts))
+
+
+# The command that runs the verification stage and rebuilds this page (workflow/rules/verify.smk).
+VERIFY_COMMAND = "snakemake --cores all verify"
+
+
+def _verified_answer(campaign, rec) -> str:
+    """The recommended wheel as a lattice, strut by strut: its verified objectives against
+    the homogeneous trade-off and the system targets, and its struts' margins."""
+    rows = verified_rows(campaign.errors, rec)
+    if rows is None:
+        if campaign.errors is None:
+            why = "the verification stage has not run"
+        else:
+            why = "its cell is not among the verified wheels (verification.per_tradeoff, verification.cell_types)"
+        return (
+            f'<p class="notverified"><b>Not verified:</b> {html.escape(why)}; the objectives above are the '
+            f"homogeneous wheel's. Run <code>{html.escape(VERIFY_COMMAND)}</code> (or <code>make verify</code>) "
+            f"to simulate this wheel strut by strut and add its verified objectives and strut margins here.</p>"
+        )
+    by_scenario = {r["scenario"]: r for _, r in rows.iterrows()}
+    t = campaign.targets
+    table = []
+    for name, (key, label, unit, factor) in TARGET_OF_OBJECTIVE.items():
+        row = by_scenario.get(SCENARIO_OF_OBJECTIVE[name])
+        if row is None:
+            continue
+        value, homogeneous = float(row[name]), float(row[f"homogeneous_{name}"])
+        target = float(t["y_targets"][key]) if t else math.nan
+        table.append(
+            {
+                "objective": label,
+                "unit": unit,
+                "scenario": row["scenario"],
+                "run": row["status"],
+                "lattice wheel": value * factor,
+                "homogeneous": homogeneous * factor,
+                "e_k (%)": 100.0 * (value / homogeneous - 1.0) if homogeneous else math.nan,
+                "system target": target * factor,
+                "lattice / target": value / target if target else math.nan,
+            }
+        )
+    parts = [
+        f"<h3>Verified: the {html.escape(str(rec.cell['cell']))} lattice of {html.escape(str(rec.cell['material']))} "
+        "modelled strut by strut (verify/errors.parquet)</h3>",
+        html_table(
+            pd.DataFrame(table),
+            [
+                "objective",
+                "unit",
+                "scenario",
+                "run",
+                "lattice wheel",
+                "homogeneous",
+                "e_k (%)",
+                "system target",
+                "lattice / target",
+            ],
+        ),
+        _p(
+            "e_k: the lattice wheel against the homogeneous trade-off it stands for (thesis Table 6-10); "
+            "lattice / target: how far it meets the system level's targets (Table 6-11; 1 = met exactly, a "
+            "deflection below 1 is a stiffer wheel than the system level asked for).",
+            "note",
+        ),
+    ]
+    margins = []
+    for scenario, row in by_scenario.items():
+        margins += [
+            (
+                f"{scenario}: peak yield utilisation (margin)",
+                f"{_margin(row['yield_utilisation'])}, strut {row['yield_strut']} at {format_value(row['yield_time'])} s",
+                "",
+            ),
+            (
+                f"{scenario}: peak buckling utilisation (margin)",
+                f"{_margin(row['buckling_utilisation'])}, strut {row['buckling_strut']} at "
+                f"{format_value(row['buckling_time'])} s, bow {format_value(row.get('buckling_bow'))} x its initial",
+                "",
+            ),
+            (f"{scenario}: struts that reached their Euler load", format_value(row.get("buckled_struts")), ""),
+        ]
+    cell = rec.cell
+    margins.append(
+        (
+            "the cell stage's prediction: yield / buckling utilisation",
+            f"{format_value(cell['yield_utilisation'])} / {format_value(cell['buckling_utilisation'])}",
+            "",
+        )
+    )
+    parts.append("<h3>Its struts' margins in the direct model</h3>" + key_value_table(margins))
+    worst = max(float(r["buckling_utilisation"]) for r in by_scenario.values())
+    worst_yield = max(float(r["yield_utilisation"]) for r in by_scenario.values())
+    if worst > 1.0 or worst_yield > 1.0:
+        parts.append(
+            _p(
+                "A strut of this wheel"
+                + (", which the cell stage called feasible," if bool(cell["feasible"]) else "")
+                + " "
+                + ("yields" if worst_yield > 1.0 else "")
+                + (" and " if worst_yield > 1.0 and worst > 1.0 else "")
+                + ("buckles" if worst > 1.0 else "")
+                + " in the direct model (utilisation above 1): its margins above are negative.",
+                "warning",
+            )
+        )
+    parts.append(
+        _p(
+            "Yield: the axial stress of the strut elements (the frames carry no rotations, so the end bending "
+            "stress the cell stage adds is not seen). Buckling: each strut's compression against its pin-ended "
+            "Euler load, the cell stage's rule; the struts are several beam elements with an initial bow, so the "
+            "direct model buckles them itself and the bow shows it.",
+            "note",
+        )
+    )
+    return "\n".join(parts)
 
 
 def _margin(utilisation) -> str:
@@ -404,28 +522,143 @@ def section_cells(campaign) -> Section:
     return Section("cells", "Unit cells (thesis section 6.2)", "\n".join(parts))
 
 
+def _per_wheel(errors):
+    """One row per verified wheel: each objective from the row of the scenario that measures it."""
+    keys = ["tradeoff", "cell", "material"]
+    wheels = errors[keys].drop_duplicates().reset_index(drop=True)
+    for name, scenario in SCENARIO_OF_OBJECTIVE.items():
+        part = errors[errors["scenario"] == scenario].drop_duplicates(keys)
+        wanted = [c for c in (name, f"homogeneous_{name}") if c in part.columns]
+        wheels = wheels.merge(part[keys + wanted], on=keys, how="left")
+    for column in ("e_y1", "e_y2", "e_y3", "e_sys_y1", "e_sys_y2", "e_sys_y3", "K_L_eq", "K_V_eq", "K_T_eq"):
+        if column in errors.columns:
+            wheels[column] = [
+                errors.loc[
+                    (errors["tradeoff"] == w["tradeoff"])
+                    & (errors["cell"] == w["cell"])
+                    & (errors["material"] == w["material"]),
+                    column,
+                ].max()
+                for _, w in wheels.iterrows()
+            ]
+    return wheels
+
+
+_VERIFIED_OBJECTIVES = [
+    Column("tradeoff", "trade-off"),
+    Column("cell"),
+    Column("material"),
+    Column("max_lateral_deflection", "lateral deflection", "mm", 1e3),
+    Column("homogeneous_max_lateral_deflection", "homogeneous", "mm", 1e3),
+    Column("e_y1", "e_y1", "%", 100.0),
+    Column("rms_contact_area", "RMS contact area", "m^2"),
+    Column("homogeneous_rms_contact_area", "homogeneous", "m^2"),
+    Column("e_y2", "e_y2", "%", 100.0),
+    Column("max_torsional_deflection", "torsional deflection", "deg", DEG),
+    Column("homogeneous_max_torsional_deflection", "homogeneous", "deg", DEG),
+    Column("e_y3", "e_y3", "%", 100.0),
+]
+_VERIFIED_SYSTEM = [
+    Column("tradeoff", "trade-off"),
+    Column("cell"),
+    Column("material"),
+    Column("e_sys_y1", "e_sys,1 lateral", "%", 100.0),
+    Column("e_sys_y2", "e_sys,2 area", "%", 100.0),
+    Column("e_sys_y3", "e_sys,3 torsion", "%", 100.0),
+    Column("K_L_eq", "K_L through q_1"),
+    Column("K_V_eq", "K_V through q_2"),
+    Column("K_T_eq", "K_T through q_3"),
+]
+_VERIFIED_STRUTS = [
+    Column("tradeoff", "trade-off"),
+    Column("cell"),
+    Column("material"),
+    Column("scenario"),
+    Column("status"),
+    Column("yield_utilisation", "peak yield utilisation"),
+    Column("yield_strut", "strut"),
+    Column("buckling_utilisation", "peak buckling utilisation"),
+    Column("buckling_strut", "strut"),
+    Column("buckling_time", "at"),
+    Column("buckling_bow", "bow / initial"),
+    Column("buckled_struts", "struts at Euler load"),
+    Column("cell_yield_utilisation", "cell stage: yield"),
+    Column("cell_buckling_utilisation", "cell stage: buckling"),
+    Column("cell_feasible", "cell stage: feasible"),
+]
+_VERIFIED_RUNS = [
+    Column("tradeoff", "trade-off"),
+    Column("cell"),
+    Column("material"),
+    Column("scenario"),
+    Column("status"),
+    Column("reason"),
+    Column("n_struts", "struts"),
+    Column("strut_elements", "elements per strut"),
+    Column("n_nodes", "nodes"),
+    Column("steps"),
+    Column("added_mass_ratio", "added mass ratio"),
+    Column("wall_time_s", "wall time"),
+    Column("frames", "frames (ParaView)"),
+]
+
+
 def section_verification(campaign) -> Section:
     if campaign.errors is None:
         return Section(
             "verification",
             "Verification",
-            _not_run("verification of the lattice wheel (thesis section 6.3)", "verify/errors.parquet"),
+            _not_run("verification of the lattice wheel (thesis section 6.3)", "verify/errors.parquet")
+            + _p(f"Run {VERIFY_COMMAND} (make verify) to simulate the trade-offs' best cells strut by strut."),
         )
     errors = campaign.errors
+    if errors.empty:
+        return Section(
+            "verification",
+            "Verification (thesis section 6.3)",
+            _p("The verification stage ran, but no cell of the cell stage is feasible: no lattice wheel to verify."),
+        )
+    status = errors["status"].value_counts().to_dict()
+    wheels = _per_wheel(errors)
     parts = [
         _p(
-            "The lattice wheel modelled strut by strut, against the homogeneous wheel (e_k) and the system targets (q_k)."
+            f"{len(wheels)} lattice wheel{'s' if len(wheels) != 1 else ''} modelled strut by strut, each in both drive scenarios "
+            f"({', '.join(f'{n} runs {s}' for s, n in sorted(status.items()))}), against the homogeneous trade-off "
+            "it stands for (e_k, thesis Table 6-10) and the system level's targets (Table 6-11)."
         ),
-        html_table(errors, list(errors.columns), "verify/errors" if _has_table("verify/errors") else None),
+        "<h3>Objectives against the homogeneous trade-offs (Table 6-10)</h3>"
+        + html_table(wheels, _VERIFIED_OBJECTIVES, "verify/errors"),
+        "<h3>Against the system targets (Table 6-11)</h3>" + html_table(wheels, _VERIFIED_SYSTEM, "verify/errors"),
+        "<h3>Struts</h3>" + html_table(errors, _VERIFIED_STRUTS, "verify/errors"),
     ]
+    bad = errors[
+        errors["cell_feasible"].astype(bool)
+        & ((errors["yield_utilisation"] > 1.0) | (errors["buckling_utilisation"] > 1.0))
+    ]
+    for _, row in bad.iterrows():
+        what = []
+        if row["yield_utilisation"] > 1.0:
+            what.append(
+                f"yields (axial stress {format_value(row['yield_utilisation'])} x the yield stress, strut "
+                f"{row['yield_strut']} at {format_value(row['yield_time'])} s)"
+            )
+        if row["buckling_utilisation"] > 1.0:
+            what.append(
+                f"buckles (compression {format_value(row['buckling_utilisation'])} x its Euler load, strut "
+                f"{row['buckling_strut']} at {format_value(row['buckling_time'])} s)"
+            )
+        parts.append(
+            _p(
+                f"The cell stage called the {row['cell']} cell of {row['material']} for {row['tradeoff']} feasible; "
+                f"in the direct model, {row['scenario']} drive, a strut " + " and ".join(what) + ".",
+                "warning",
+            )
+        )
+    parts.append(
+        "<details><summary>The runs</summary>" + html_table(errors, _VERIFIED_RUNS, "verify/errors", 0) + "</details>"
+    )
     parts.extend(embedded_figure(p) for p in campaign.stage_figures("verify"))
     return Section("verification", "Verification (thesis section 6.3)", "\n".join(parts))
-
-
-def _has_table(name: str) -> bool:
-    from ..columns import CATALOG
-
-    return name in CATALOG
 
 
 # --- the thesis beside the project --------------------------------------------------------

@@ -16,7 +16,7 @@ import sys
 
 import pandas as pd
 
-from lunarwheel.atomic_io import write_parquet_atomic
+from lunarwheel.columns import write_table
 from lunarwheel.config import ConfigError, load_config, validate_section
 from lunarwheel.verification.plots import plot_objectives, plot_system
 from lunarwheel.verification.stage import verify_campaign
@@ -56,7 +56,7 @@ def run(args):
         args.solver,
         args.workdir,
     )
-    write_parquet_atomic(args.output, table)
+    write_table(args.output, table, "verify/errors")
 
 
 def main(argv=None, prog="lunarwheel verify"):

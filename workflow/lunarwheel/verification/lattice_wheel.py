@@ -28,6 +28,16 @@ share the counts around and across, so the nodes of their common face coincide a
 
 Each strut keeps its cell strut's section: element set ``S<layer>_<k>`` holds the copies of
 strut ``k`` of layer ``layer``'s cell (its name in ``strut_names``).
+
+Buckling: a strut modelled by one beam element cannot buckle (the corotational element's
+axial force never turns it sideways, its bending is linear). With ``segments`` elements per
+strut and its inner nodes set off its chord by a half sine of amplitude ``imperfection``
+times its length (an initial crookedness, as Euler's column needs to start bending), the
+strut bends away as its compression nears its critical load: the direct model buckles
+(tests/verification/test_strut_buckling.py: a pin-ended strut of 4 elements at 1e-3 of its
+length carries Euler's load within a few per cent). The offset is along the section's
+second axis ``n2 = e1 x n1`` (n1 the global y projected, as the solver's default section
+axes), the direction of the weaker bending of a honeycomb wall.
 """
 
 from __future__ import annotations
@@ -38,7 +48,7 @@ from itertools import product
 import meshio
 import numpy as np
 
-__all__ = ["LatticeWheel", "build_lattice_wheel", "cell_counts", "ARRANGEMENTS"]
+__all__ = ["LatticeWheel", "build_lattice_wheel", "cell_counts", "subdivide_struts", "ARRANGEMENTS"]
 
 ARRANGEMENTS = ("cylindrical", "cartesian")
 _SNAP = 0.25  # nodes within this fraction of the shortest cell strut of a circle move onto it
@@ -63,6 +73,14 @@ class LatticeWheel:
     centring_node : int or None
         A hub node used by no element that puts the hub set's centroid on the wheel axis
         (the hub centre is the centroid of ``HUB``, solver/DECK.md).
+    element_strut : ndarray of int
+        For every strut element: the strut it belongs to (row of ``strut_ends``).
+    strut_ends : ndarray of int, shape (s, 2)
+        End nodes of each whole strut (its first and last element's outer nodes).
+    segments : int
+        Beam elements per strut.
+    imperfection : float
+        Amplitude of the struts' initial half-sine bow over their length (-).
     """
 
     mesh: meshio.Mesh
@@ -73,6 +91,10 @@ class LatticeWheel:
     geometry: dict = field(default_factory=dict)
     counts: list = field(default_factory=list)
     centring_node: int | None = None
+    element_strut: np.ndarray | None = None
+    strut_ends: np.ndarray | None = None
+    segments: int = 1
+    imperfection: float = 0.0
 
     @property
     def struts(self):
@@ -88,6 +110,42 @@ class LatticeWheel:
         """Strut element lengths (m)."""
         p = self.mesh.points
         return np.linalg.norm(p[self.struts[:, 1]] - p[self.struts[:, 0]], axis=1)
+
+    def whole_strut_lengths(self):
+        """Lengths of the whole struts, end node to end node (m)."""
+        p = self.mesh.points
+        return np.linalg.norm(p[self.strut_ends[:, 1]] - p[self.strut_ends[:, 0]], axis=1)
+
+
+def subdivide_struts(points, struts, segments, imperfection):
+    """Split every strut into ``segments`` elements, inner nodes on a half-sine bow.
+
+    Returns the points with the inner nodes appended, the element node pairs (each strut's
+    elements consecutive, from its first node to its second) and each element's strut.
+    """
+    n = len(struts)
+    if segments == 1:
+        return points, struts, np.arange(n)
+    a, b = points[struts[:, 0]], points[struts[:, 1]]
+    axis = b - a
+    length = np.linalg.norm(axis, axis=1)
+    e1 = axis / length[:, None]
+    # n1: the global y projected normal to the strut, or x within 10 degrees of y (DECK.md)
+    ref = np.where((np.abs(e1[:, 1]) > np.cos(np.radians(10.0)))[:, None], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+    n1 = ref - np.einsum("ij,ij->i", ref, e1)[:, None] * e1
+    n1 /= np.linalg.norm(n1, axis=1)[:, None]
+    n2 = np.cross(e1, n1)
+    s = np.arange(1, segments) / segments  # inner stations along the strut
+    inner = (
+        a[:, None, :]
+        + s[None, :, None] * axis[:, None, :]
+        + (imperfection * length)[:, None, None] * np.sin(np.pi * s)[None, :, None] * n2[:, None, :]
+    )
+    first = len(points)
+    labels = first + np.arange(n * (segments - 1)).reshape(n, segments - 1)
+    chain = np.column_stack([struts[:, 0], labels, struts[:, 1]])  # (n, segments + 1)
+    elements = np.stack([chain[:, :-1], chain[:, 1:]], axis=2).reshape(-1, 2)
+    return np.vstack([points, inner.reshape(-1, 3)]), elements, np.repeat(np.arange(n), segments)
 
 
 def cell_counts(box, r_in, r_out, width, arrangement, n_theta_y=None):
@@ -242,7 +300,9 @@ def _band_points(r_out, width, centre, circumferential, axial):
     return points, quads
 
 
-def build_lattice_wheel(geometry, cells, arrangement="cylindrical", band_divisions=(64, 8)):
+def build_lattice_wheel(
+    geometry, cells, arrangement="cylindrical", band_divisions=(64, 8), segments=1, imperfection=0.0
+):
     """Tessellate the cells through the wheel's annulus (see the module docstring).
 
     Parameters
@@ -254,15 +314,23 @@ def build_lattice_wheel(geometry, cells, arrangement="cylindrical", band_divisio
     arrangement : {"cylindrical", "cartesian"}
     band_divisions : (int, int)
         Tread band shells around and across.
+    segments : int
+        Beam elements per strut (1: a strut cannot buckle, see the module docstring).
+    imperfection : float
+        Initial bow of each strut, amplitude over length (-), when ``segments`` > 1.
 
     Raises
     ------
     ValueError
-        On an unknown arrangement, a graded Cartesian wheel, or a cell larger than a layer.
+        On an unknown arrangement, a graded Cartesian wheel, a cell larger than a layer, or
+        fewer than one element per strut.
     """
     if arrangement not in ARRANGEMENTS:
         raise ValueError(f"lattice wheel: arrangement {arrangement!r} is not one of {ARRANGEMENTS}")
     cells = list(cells)
+    if int(segments) != segments or segments < 1:
+        raise ValueError(f"lattice wheel: segments must be a whole number >= 1, got {segments!r}")
+    segments = int(segments)
     if not cells:
         raise ValueError("lattice wheel: no cell given")
     if arrangement == "cartesian" and len(cells) > 1:
@@ -329,6 +397,9 @@ def build_lattice_wheel(geometry, cells, arrangement="cylindrical", band_divisio
         centring = len(points)
         points = np.vstack([points, centre - offset])
         hub = np.append(hub, centring)
+    strut_ends = struts
+    points, struts, element_strut = subdivide_struts(points, strut_ends, segments, imperfection)
+    strut_index, strut_layer = strut_index[element_strut], strut_layer[element_strut]
     names = {}
     cell_sets = {}
     empty = np.array([], dtype=int)
@@ -345,4 +416,17 @@ def build_lattice_wheel(geometry, cells, arrangement="cylindrical", band_divisio
         point_sets={"HUB": hub, "TREAD": tread, "STRUT_TREAD": tied},
         cell_sets=cell_sets,
     )
-    return LatticeWheel(mesh, strut_layer, strut_index, names, arrangement, dict(geometry), counts, centring)
+    return LatticeWheel(
+        mesh,
+        strut_layer,
+        strut_index,
+        names,
+        arrangement,
+        dict(geometry),
+        counts,
+        centring,
+        element_strut,
+        strut_ends,
+        segments,
+        float(imperfection),
+    )

@@ -74,7 +74,14 @@ def _wheel_rows(row, tradeoff, settings, component_settings, targets, geometry, 
     material = get_material(row["material"])
     arrangement = _arrangement(settings, component_settings)
     band = settings["band"]
-    wheel = build_lattice_wheel(geometry, [lattice], arrangement, (band["circumferential"], band["axial"]))
+    wheel = build_lattice_wheel(
+        geometry,
+        [lattice],
+        arrangement,
+        (band["circumferential"], band["axial"]),
+        settings["strut_elements"],
+        settings["imperfection"],
+    )
     text = mesh_text(wheel.mesh)
     sha = hashlib.sha256(text.encode("utf-8")).hexdigest()
     workdir.mkdir(parents=True, exist_ok=True)
@@ -118,8 +125,14 @@ def _wheel_rows(row, tradeoff, settings, component_settings, targets, geometry, 
             "buckling_utilisation": util.get("buckling_utilisation", math.nan),
             "buckling_strut": util.get("buckling_strut"),
             "buckling_time": util.get("buckling_time", math.nan),
+            "buckling_bow": util.get("buckling_bow", math.nan),
+            "buckled_struts": util.get("buckled_struts", math.nan),
+            "cell_yield_utilisation": float(row.get("yield_utilisation", math.nan)),
+            "cell_buckling_utilisation": float(row.get("buckling_utilisation", math.nan)),
             "cell_feasible": bool(row["feasible"]),
-            "n_struts": int(len(wheel.struts)),
+            "n_struts": int(len(wheel.strut_ends)),
+            "strut_elements": int(wheel.segments),
+            "imperfection": float(wheel.imperfection),
             "n_shells": int(len(wheel.band)),
             "n_nodes": int(len(wheel.mesh.points)),
             "cells_around": wheel.counts[0].get("n_theta", np.nan),
