@@ -104,6 +104,9 @@ def test_struts_are_subdivided_and_their_buckling_read_from_the_direct_model(ver
         # the peak strut's bow over its initial bow: at least its own (>= 1 / (1 - P / P_cr))
         assert r["buckling_bow"] > 0 and math.isfinite(r["buckling_bow"])
         assert r["cell_buckling_utilisation"] == pytest.approx(0.2)
+        # 4e-5 s was refused for the mass it adds; the step the stage cut it to was run
+        assert r["dt_target"] < VERIFICATION["dt"] and r["dt_used"] <= r["dt_target"] * (1 + 1e-9)
+        assert "added mass" not in str(r["reason"])
 
 
 def test_errors_parquet_carries_units_and_descriptions(verified):

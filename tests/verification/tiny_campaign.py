@@ -24,7 +24,9 @@ COMPONENT = {
         },
     },
 }
-VERIFICATION = {"band": {"circumferential": 32, "axial": 2}, "dt": 2e-5, "frames": 3, "timeout": 600}
+# dt 4e-5 s: the 4-element struts' stable step needs more added mass than the solver allows
+# (about 340 times the wheel's): the stage cuts it (verification.stage.smaller_dt).
+VERIFICATION = {"band": {"circumferential": 32, "axial": 2}, "dt": 4e-5, "frames": 3, "timeout": 600}
 TRADEOFF = {"max_lateral_deflection": 2e-3, "rms_contact_area": 4e-4, "max_torsional_deflection": 1e-3}
 TARGETS = {
     "D_w": 0.2,

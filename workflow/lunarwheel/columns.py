@@ -262,6 +262,7 @@ CATALOG: dict[str, list[tuple[str, str, str]]] = {
         ("cells_radial", "-", "cells from hub to tread (cylindrical arrangement)"),
         ("strut_volume", "m^3", "volume of the struts"),
         ("steps", "-", "solver time steps of the run"),
+        ("dt_target", "s", "target step of the mass scaling (verification.dt, cut where the solver refused it)"),
         ("dt_used", "s", "solver time step"),
         ("added_mass_ratio", "-", "mass added by mass scaling over the physical mass"),
         ("wall_time_s", "s", "wall time of the run"),

@@ -56,6 +56,7 @@ rule verify:
     log:
         f"results/{config['campaign']}/logs/verify/report.log",
     params:
-        campaign_dir=f"results/{config['campaign']}",
+        # the page's folder is the campaign's
+        campaign_dir=lambda wildcards, input: os.path.dirname(input.page),
     shell:
         "lunarwheel report {params.campaign_dir} {input.page} > {log} 2>&1"

@@ -27,13 +27,15 @@ from ..cells.cell_types import get_cell_type
 from ..cells.materials import get_material
 from ..component.evaluators import evaluator_for
 from ..component.mesh import mesh_text
+from ..config_relations import SOLVER_MAX_ADDED_MASS
 from ..wheelsim.run import run_deck, solver_version
+from ..wheelsim.summary import read_summary
 from .coupling import component_errors, system_errors
 from .deck import lattice_deck_text, tread_shell
 from .lattice_wheel import build_lattice_wheel
 from .struts import strut_utilisation
 
-__all__ = ["select_cells", "cell_lattice", "verify_campaign", "SCENARIOS"]
+__all__ = ["select_cells", "cell_lattice", "smaller_dt", "verify_campaign", "SCENARIOS"]
 
 log = logging.getLogger(__name__)
 
@@ -68,6 +70,33 @@ def _objective_sources(component_settings):
     return evaluator_for(component_settings).sources
 
 
+def smaller_dt(dt, conventional_ratio, limit=SOLVER_MAX_ADDED_MASS, margin=0.9):
+    """A target step that the solver's added-mass bound admits, from a refused one.
+
+    Mass scaling to ``dt`` gives an element limiting the step ``(dt / dt_e)^2`` times its
+    mass, so the conventionally added mass grows as ``dt^2``: the step is cut by
+    ``sqrt(limit / ratio)``, with a margin for the elements that stop needing scaling.
+    """
+    return dt * margin * math.sqrt(limit / conventional_ratio)
+
+
+def _run_scaled(solver, folder, timeout, write_deck, dt, attempts=4):
+    """Run the deck ``write_deck(dt)`` writes; when the solver refuses ``dt`` for the mass it
+    would add (``added_mass``: struts of several short elements have a stable step well
+    below the homogeneous wheel's), run again at :func:`smaller_dt`. Returns the result and
+    the step asked for."""
+    for _ in range(attempts):
+        write_deck(dt)
+        result = run_deck(solver, folder, timeout)
+        ratio = read_summary(folder / "summary.json").get("added_mass_conventional_ratio")
+        if result.get("failure") != "added_mass" or not dt or not ratio:
+            break
+        smaller = smaller_dt(dt, ratio)
+        log.info("verify %s: dt %.3g s adds %.1f times the mass; again at %.3g s", folder, dt, ratio, smaller)
+        dt = smaller
+    return result, dt
+
+
 def _wheel_rows(row, tradeoff, settings, component_settings, targets, geometry, solver, workdir):
     """Build one lattice wheel, run both scenarios, return its rows."""
     lattice = cell_lattice(row)
@@ -88,19 +117,22 @@ def _wheel_rows(row, tradeoff, settings, component_settings, targets, geometry, 
     write_bytes_atomic(workdir / "wheel.inp", text.encode("utf-8"))
     shell = tread_shell(component_settings, settings["skin"])
     sim_settings = json.loads(json.dumps(component_settings))
-    sim_settings["simulation"]["dt"] = settings["dt"]
     sources = _objective_sources(component_settings)
     homogeneous = {column: float(tradeoff[column]) for column in sources}
     rows = []
     for scenario in SCENARIOS:
         folder = workdir / scenario
         folder.mkdir(exist_ok=True)
-        deck = lattice_deck_text(
-            sim_settings, scenario, wheel, [lattice], material, shell, "../wheel.inp", sha, settings["frames"]
-        )
-        write_bytes_atomic(folder / "deck.inp", deck.encode("utf-8"))
+
+        def write_deck(dt, folder=folder, scenario=scenario):
+            sim_settings["simulation"]["dt"] = dt
+            deck = lattice_deck_text(
+                sim_settings, scenario, wheel, [lattice], material, shell, "../wheel.inp", sha, settings["frames"]
+            )
+            write_bytes_atomic(folder / "deck.inp", deck.encode("utf-8"))
+
         start = time.perf_counter()
-        result = run_deck(solver, folder, settings["timeout"])
+        result, dt_target = _run_scaled(solver, folder, settings["timeout"], write_deck, settings["dt"])
         wall = time.perf_counter() - start
         own = {c: result.get(field) for c, (s, field) in sources.items() if s == scenario}
         objectives = {c: (float(v) if v is not None else math.nan) for c, v in own.items()}
@@ -140,6 +172,7 @@ def _wheel_rows(row, tradeoff, settings, component_settings, targets, geometry, 
             "cells_radial": wheel.counts[0].get("n_r", np.nan),
             "strut_volume": float(np.sum(_areas(wheel, lattice) * wheel.strut_lengths())),
             "steps": result.get("steps"),
+            "dt_target": dt_target,
             "dt_used": result.get("dt_used"),
             "added_mass_ratio": result.get("added_mass_ratio"),
             "wall_time_s": wall,
