@@ -204,3 +204,42 @@ def test_the_reports_answer_gives_the_verified_objectives_and_margins(verified, 
     answer = section_answer(read_campaign(campaign)).body
     assert "Not verified:</b> the verification stage has not run" in answer
     assert "snakemake --cores all verify" in answer and "make verify" in answer
+
+
+def test_trade_offs_with_the_same_cell_share_its_runs(monkeypatch, tmp_path):
+    """Two trade-offs fitted to the same cell are one lattice wheel: simulated once, each
+    row measured against its own trade-off (e_k from its homogeneous objectives)."""
+    from lunarwheel.config import validate_section
+    from lunarwheel.verification import stage
+    from lunarwheel.verification.coupling import component_errors
+
+    calls = []
+
+    def simulate(row, tradeoff, *args):
+        calls.append(row["tradeoff"])
+        objectives = {"maneuver": {"max_lateral_deflection": 3e-3}, "obstacle": {"rms_contact_area": 5e-4}}
+        out = []
+        for scenario, own in objectives.items():
+            values = {
+                c: own.get(c, math.nan)
+                for c in ("max_lateral_deflection", "rms_contact_area", "max_torsional_deflection")
+            }
+            homogeneous = {c: float(tradeoff[c]) for c in values}
+            errors = component_errors(values, homogeneous)
+            out.append({"tradeoff": row["tradeoff"], "scenario": scenario, **values, **errors})
+        return out
+
+    monkeypatch.setattr(stage, "_wheel_rows", simulate)
+    paths = write_tiny_campaign(tmp_path)
+    tradeoffs = pd.read_parquet(paths["tradeoffs.parquet"])
+    tradeoffs = pd.concat([tradeoffs, tradeoffs.assign(tradeoff="TO-1", max_lateral_deflection=6e-3)])
+    cells = pd.read_parquet(paths["cells.parquet"])
+    cells = pd.concat([cells, cells.iloc[:1].assign(tradeoff="TO-1", e_s=0.7)])
+    settings = validate_section({}, "verification")
+    component = validate_section(COMPONENT, "component")
+    table = stage.verify_campaign(settings, component, tradeoffs, cells, TARGETS, {}, SOLVER, tmp_path / "runs")
+    assert calls == ["MT"] and list(table["tradeoff"]) == ["MT", "MT", "TO-1", "TO-1"]
+    assert table["e_y1"].iloc[0] == pytest.approx(3e-3 / TRADEOFF["max_lateral_deflection"] - 1)
+    assert table["e_y1"].iloc[2] == pytest.approx(3e-3 / 6e-3 - 1)
+    assert table["e_y2"].iloc[3] == pytest.approx(5e-4 / TRADEOFF["rms_contact_area"] - 1)
+    assert table["e_s_cell"].iloc[2] == 0.7 and table["homogeneous_max_lateral_deflection"].iloc[2] == 6e-3

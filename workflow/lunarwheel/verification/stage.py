@@ -193,6 +193,25 @@ def _wheel_rows(row, tradeoff, settings, component_settings, targets, geometry, 
     return rows
 
 
+def _retarget(run_row, cell_row, tradeoff, sources):
+    """A row of a simulated wheel set against another trade-off fitted to the same cell:
+    the trade-off, its cell row's fit figures, its homogeneous objectives and the e_k."""
+    out = dict(run_row)
+    homogeneous = {column: float(tradeoff[column]) for column in sources}
+    objectives = {column: run_row[column] for column in sources}
+    out.update(
+        tradeoff=cell_row["tradeoff"],
+        e_s_cell=float(cell_row["e_s"]),
+        rho_rel_cell=float(cell_row["rho_rel"]),
+        cell_feasible=bool(cell_row["feasible"]),
+        cell_yield_utilisation=float(cell_row.get("yield_utilisation", math.nan)),
+        cell_buckling_utilisation=float(cell_row.get("buckling_utilisation", math.nan)),
+        **{f"homogeneous_{c}": homogeneous[c] for c in sources},
+        **component_errors(objectives, homogeneous),
+    )
+    return out
+
+
 def _areas(wheel, lattice):
     return lattice.sections()["A"][wheel.strut_index]
 
@@ -231,14 +250,27 @@ def verify_campaign(settings, component_settings, tradeoffs, cells, targets, geo
             raise ValueError(f"{name}: missing column(s) {missing}")
     chosen = select_cells(cells, settings["per_tradeoff"], settings["cell_types"])
     by_name = tradeoffs.set_index("tradeoff")
+    sources = _objective_sources(component_settings)
     rows = []
+    simulated = {}  # (cell, material, params) -> the rows of its runs
     for _, row in chosen.iterrows():
         if row["tradeoff"] not in by_name.index:
             raise ValueError(f"cells.parquet: trade-off {row['tradeoff']!r} is not in tradeoffs.parquet")
+        tradeoff = by_name.loc[row["tradeoff"]]
+        key = (row["cell"], row["material"], row["params"])
+        if key in simulated:
+            # Trade-offs whose materials led to the same fitted cell are the same lattice
+            # wheel: its runs (hours at full size) are taken once, measured against each.
+            log.info(
+                "verify %s: the same lattice wheel as %s; its runs reused",
+                row["tradeoff"],
+                simulated[key][0]["tradeoff"],
+            )
+            rows += [_retarget(r, row, tradeoff, sources) for r in simulated[key]]
+            continue
         folder = Path(workdir) / f"{row['tradeoff']}_{row['cell']}_{row['material']}"
-        rows += _wheel_rows(
-            row, by_name.loc[row["tradeoff"]], settings, component_settings, targets, geometry, solver, folder
-        )
+        simulated[key] = _wheel_rows(row, tradeoff, settings, component_settings, targets, geometry, solver, folder)
+        rows += simulated[key]
     if not rows:
         log.warning("verify: no feasible cell to verify")
     return pd.DataFrame(rows)
