@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "la.h"
+#include "patch.h"
 #include "tie.h"
 
 typedef struct Face {
@@ -279,6 +280,7 @@ wsStatus wsContact_Setup(wsModel *m)
     c->se = wsAlloc((size_t)(c->nface > 0 ? c->nface : 1) * 3, sizeof(double));
     for (int e = 0; e < c->nface; ++e) c->faceK[e] = p * quadArea(m, c->faceNode + 4 * e);
     linkFaces(c);
+    wsPatch_Setup(m);
     c->cn = wsAlloc((size_t)c->n, sizeof(double));
     c->fd = wsAlloc((size_t)c->n * 3, sizeof(double));
     c->ft = wsAlloc((size_t)c->n * 3, sizeof(double));
@@ -506,6 +508,7 @@ static void edgeContact(wsModel *m, double dt, double *elastic, double *dSpring,
             double g = (P[0] - cx) * n[0] + (P[2] - cz) * n[2] + r;
             if (!(g > 0.0 && g < cl + r && fabs(n[1]) <= 0.7)) continue;
             c->faceGap[e] = g;
+            c->faceT[e] = t;
             double *s = c->se + 3 * e;
             if (!was[e]) {
                 /* the closest point arrives from a neighbour: the tread point
@@ -563,7 +566,7 @@ void wsContact_Apply(wsModel *m, double dt)
 {
     wsContact *c = &m->contact;
     if (!c->present) return;
-    double elastic = 0.0, area = 0.0, dSpring = 0.0, ftot[3] = {0, 0, 0};
+    double elastic = 0.0, dSpring = 0.0, ftot[3] = {0, 0, 0};
     double Z = c->groundZ;
     for (int q = 0; q < c->n; ++q) {
         int i = c->node[q];
@@ -625,10 +628,8 @@ void wsContact_Apply(wsModel *m, double dt)
         c->fn[q] = fnTot;
     }
     if (c->obstacle) edgeContact(m, dt, &elastic, &dSpring, ftot);
-    for (int q = 0; q < c->n; ++q)
-        if (c->fn[q] > 0.0) area += c->area[q];
     c->elasticEnergy = elastic;
     c->springChange = dSpring;
-    c->areaInContact = area;
+    c->areaInContact = wsPatch_Area(m);
     for (int j = 0; j < 3; ++j) c->force[j] = ftot[j];
 }

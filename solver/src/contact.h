@@ -1,5 +1,5 @@
 /* Penalty contact of the CONTACT nodes with the rigid ground and step,
- * regularised Coulomb friction, contact area from tributary areas. */
+ * regularised Coulomb friction; the patch area is measured by patch.c. */
 #ifndef WS_CONTACT_H
 #define WS_CONTACT_H
 #include "model.h"
