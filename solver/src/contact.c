@@ -508,7 +508,6 @@ static void edgeContact(wsModel *m, double dt, double *elastic, double *dSpring,
             double g = (P[0] - cx) * n[0] + (P[2] - cz) * n[2] + r;
             if (!(g > 0.0 && g < cl + r && fabs(n[1]) <= 0.7)) continue;
             c->faceGap[e] = g;
-            c->faceT[e] = t;
             double *s = c->se + 3 * e;
             if (!was[e]) {
                 /* the closest point arrives from a neighbour: the tread point

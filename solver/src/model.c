@@ -309,7 +309,6 @@ void wsDestroyModel(wsModel *m)
                  m->contact.faceNext,
                  m->contact.faceOn,
                  m->contact.faceGap,
-                 m->contact.faceT,
                  m->contact.faceArea,
                  m->contact.faceSag,
                  m->contact.gap,

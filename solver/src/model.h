@@ -90,10 +90,9 @@ typedef struct wsContact {
     int *faceNext;         /* 2 per face: the face across side p0-p1, across side p2-p3 (-1: none) */
     unsigned char *faceOn; /* the edge pressed on the face in the last step */
     double *faceGap;       /* scratch of the edge pass: how deep the edge is behind the face's curve */
-    double *faceT;         /* the edge pass: where on the face's curve (0..1, side p0-p1 to p3-p2) */
     double *faceArea;      /* reference area of the face (m^2) */
     double *faceSag;       /* reference tread's outward bulge beyond the face's chord at its middle (m) */
-    double *gap;           /* per contact node: signed gap to ground and step of the last step (m) */
+    double *gap;           /* per contact node: gap to ground and step of the last step, 0 if touching (m) */
     /* results of the last step */
     double areaInContact; /* the patch's area (patch.c), m^2 */
     double elasticEnergy, frictionDissipated;

@@ -7,19 +7,17 @@
  * deformed tread is the reference tread displaced by the elements' own
  * (bilinear) interpolation of the nodal displacements; the reference tread is
  * not the faces' flat chords but the smooth surface they approximate, which
- * bulges beyond each chord along the circumference by the sag of the curve
- * the step-edge pass already uses (the Catmull-Rom curve through the
- * midpoints of the faces' sides across the tread), a parabola
- * 4 sag t (1 - t) over the face. So each contact node has a signed gap g
- * (negative: it penetrates) to the ground and the step, g is interpolated
- * bilinearly over each contact face less the sag, and the face counts with
- * the part of its parameter square where that is negative, times its
- * reference area. The area is a continuous function of the nodal positions
- * (a node row entering contact adds area from zero), and the sag, of order
- * h^2 / 8R for elements h on a tread of radius R, vanishes under refinement
- * faster than the interpolation's own error. Where the step's rounded edge
- * presses a face between its nodes (contact.c's edge pass), the face also
- * counts the stretch round the closest point where the edge overlaps it. */
+ * bulges beyond each chord round the tread by the sag of the curve the
+ * step-edge pass already uses (the Catmull-Rom curve through the midpoints of
+ * the faces' sides across the tread), a parabola 4 sag t (1 - t) over the
+ * face. So each contact node has a signed gap g to the ground and the step,
+ * taken as 0 where it penetrates (the penetration is the penalty's, and the
+ * patch must not grow with it), g is interpolated bilinearly over each contact
+ * face less the sag, and the face counts with the part of its parameter square
+ * where that is not positive, times its reference area. On a convex tread the
+ * area is a continuous function of the nodal positions (a node row entering
+ * contact adds area from zero); the sag, of order h^2 / 8R for elements h on a
+ * tread of radius R, vanishes under refinement. */
 #include "patch.h"
 #include <math.h>
 #include "core.h"
@@ -82,7 +80,6 @@ void wsPatch_Setup(wsModel *m)
     int nf = c->nface > 0 ? c->nface : 1;
     c->faceArea = wsAlloc((size_t)nf, sizeof(double));
     c->faceSag = wsAlloc((size_t)nf, sizeof(double));
-    c->faceT = wsAlloc((size_t)nf, sizeof(double));
     c->gap = wsAlloc((size_t)(c->n > 0 ? c->n : 1), sizeof(double));
     for (int e = 0; e < c->nface; ++e) {
         c->faceArea[e] = quadArea(m, c->faceNode + 4 * e);
@@ -106,22 +103,22 @@ static double stepDistance(double x, double z, double x0, double top, double r)
 }
 
 /* The part [*lo, *hi] of [t0, t1] where the linear function from g0 to g1 is
- * negative; returns its length (0: none). */
+ * not positive; returns its length (0: none). */
 static double negativePart(double t0, double g0, double t1, double g1, double *lo, double *hi)
 {
     *lo = t0;
     *hi = t1;
-    if (g0 >= 0.0 && g1 >= 0.0) return 0.0;
-    if (g0 < 0.0 && g1 < 0.0) return t1 - t0;
+    if (g0 > 0.0 && g1 > 0.0) return 0.0;
+    if (g0 <= 0.0 && g1 <= 0.0) return t1 - t0;
     double tc = t0 + (t1 - t0) * g0 / (g0 - g1); /* the zero crossing */
-    if (g0 < 0.0)
+    if (g0 <= 0.0)
         *hi = tc;
     else
         *lo = tc;
     return *hi - *lo;
 }
 
-/* The parts of [0, 1] where a + b t + q t^2 is negative, as up to two
+/* The parts of [0, 1] where a + b t + q t^2 is not positive, as up to two
  * intervals [lo, hi]; returns how many. Roots by the cancellation-free form. */
 static int quadraticNegative(double a, double b, double q, double lo[2], double hi[2])
 {
@@ -166,27 +163,6 @@ static const double GS[6] = {0.033765242898423986, 0.16939530676686774, 0.380690
 static const double GW[6] = {0.085662246189585173, 0.18038078652406930, 0.23395696728634552,
                              0.23395696728634552,  0.18038078652406930, 0.085662246189585173};
 
-/* Half-width (in t) of the step edge's part of face e, centred on the edge
- * pass's closest point: a cylinder of radius r pressed a depth pe into the
- * tread's curve (curvature kappa = 8 sag / L^2 over the face's length L round
- * the tread) overlaps it over the half-length sqrt(2 pe r_eff),
- * 1 / r_eff = 1 / r + kappa (two circles' overlap to second order). A sharp
- * edge (r = 0) is a line: no width of its own. */
-static double edgeHalfWidth(const wsModel *m, int e)
-{
-    const wsContact *c = &m->contact;
-    double pe = c->faceGap[e], r = c->obsR;
-    if (!(pe > 0.0 && r > 0.0)) return 0.0;
-    const int *n = c->faceNode + 4 * e;
-    double dx = 0.5 * (m->x[n[3]] + m->x[n[2]] - m->x[n[0]] - m->x[n[1]]);
-    double dy = 0.5 * (m->y[n[3]] + m->y[n[2]] - m->y[n[0]] - m->y[n[1]]);
-    double dz = 0.5 * (m->z[n[3]] + m->z[n[2]] - m->z[n[0]] - m->z[n[1]]);
-    double L = sqrt(dx * dx + dy * dy + dz * dz);
-    if (!(L > 0.0)) return 0.0;
-    double kappa = fmax(8.0 * c->faceSag[e] / (L * L), 0.0), reff = 1.0 / (1.0 / r + kappa);
-    return sqrt(2.0 * pe * reff) / L;
-}
-
 double wsPatch_Area(wsModel *m)
 {
     wsContact *c = &m->contact;
@@ -195,7 +171,9 @@ double wsPatch_Area(wsModel *m)
         int i = c->node[q];
         double g = m->z[i] - Z;
         if (c->obstacle) g = fmin(g, stepDistance(m->x[i], m->z[i], c->obsX, top, c->obsR));
-        c->gap[q] = g;
+        /* a node that penetrates lies on the surface: its depth is the
+         * penalty's regularisation, which must not widen the patch */
+        c->gap[q] = fmax(g, 0.0);
     }
     double area = 0.0;
     for (int e = 0; e < c->nface; ++e) {
@@ -203,25 +181,21 @@ double wsPatch_Area(wsModel *m)
          * the tread from side p0-p1 to side p3-p2 */
         const int *sl = c->faceSlot + 4 * e;
         double g0 = c->gap[sl[0]], g1 = c->gap[sl[1]], g2 = c->gap[sl[2]], g3 = c->gap[sl[3]];
-        double sag = c->faceSag[e], w = c->obstacle ? edgeHalfWidth(m, e) : 0.0;
-        double e0 = fmax(c->faceT[e] - w, 0.0), e1 = fmin(c->faceT[e] + w, 1.0);
-        /* the bilinear field less the sag is at least min(corners) - max(sag, 0) */
-        double low = fmin(fmin(g0, g1), fmin(g2, g3)) - fmax(sag, 0.0);
-        if (low >= 0.0 && !(w > 0.0)) continue;
-        if (fmax(fmax(g0, g1), fmax(g2, g3)) - fmin(sag, 0.0) < 0.0) {
+        double sag = c->faceSag[e];
+        /* the bilinear field less the sag lies between min(corners) - max(sag, 0)
+         * and max(corners) - min(sag, 0) */
+        if (fmin(fmin(g0, g1), fmin(g2, g3)) - fmax(sag, 0.0) > 0.0) continue;
+        if (fmax(fmax(g0, g1), fmax(g2, g3)) - fmin(sag, 0.0) <= 0.0) {
             area += c->faceArea[e];
             continue;
         }
-        /* per line round the tread at s: the negative part of the gap
-         * (1 - t) ga + t gb - 4 sag t (1 - t), joined with the edge's part */
+        /* per line round the tread at s: where the gap
+         * (1 - t) ga + t gb - 4 sag t (1 - t) is not positive */
         double frac = 0.0;
         for (int k = 0; k < 6; ++k) {
             double s = GS[k], ga = (1.0 - s) * g0 + s * g1, gb = (1.0 - s) * g3 + s * g2, lo[2], hi[2];
-            double len = w > 0.0 ? e1 - e0 : 0.0;
             int n = quadraticNegative(ga, gb - ga - 4.0 * sag, 4.0 * sag, lo, hi);
-            for (int j = 0; j < n; ++j)
-                len += (hi[j] - lo[j]) - (w > 0.0 ? fmax(0.0, fmin(hi[j], e1) - fmax(lo[j], e0)) : 0.0);
-            frac += GW[k] * len;
+            for (int j = 0; j < n; ++j) frac += GW[k] * (hi[j] - lo[j]);
         }
         area += frac * c->faceArea[e];
     }

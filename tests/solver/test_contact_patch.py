@@ -1,10 +1,10 @@
 """The contact patch's area below the element size (solver/DECK.md, contact area).
 
 The solver's ``contact_area`` is the part of each tread face where the deformed tread meets
-the ground: the nodes' signed gaps interpolated bilinearly over the face, less the
-reference tread's bulge beyond the face's chord (the sag of the Catmull-Rom curve through
-the midpoints of the faces' sides across the tread, a parabola 4 sag t (1 - t) round the
-circumference), counted where negative and times the face's reference area.
+the ground: the nodes' gaps (0 for a node that penetrates) interpolated bilinearly over the
+face, less the reference tread's bulge beyond the face's chord (the sag of the Catmull-Rom
+curve through the midpoints of the faces' sides across the tread, a parabola 4 sag t (1 - t)
+round the circumference), counted where not positive and times the face's reference area.
 
 Checks, on an elastic ring pressed on the frictionless ground (solver/bench/ring.py's
 case: R 0.1 m, b 0.01 m, E 1 MPa, nu 0):
@@ -50,7 +50,7 @@ def _patch_area(nodes, n_circ, samples=4000):
     table = nodes.set_index("label")
     ref = table.loc[stations.ravel() + 1, ["x0", "y0", "z0"]].to_numpy().reshape(n_circ, 2, 3)
     gap = (table.loc[stations.ravel() + 1, "z0"] + table.loc[stations.ravel() + 1, "uz"]).to_numpy()
-    gap = gap.reshape(n_circ, 2)
+    gap = np.maximum(gap.reshape(n_circ, 2), 0.0)  # a node that penetrates lies on the ground
     mid = ref.mean(axis=1)  # side midpoints (the ring's stations are the sides across the tread)
     t = (np.arange(samples) + 0.5) / samples
     area = 0.0
@@ -66,7 +66,7 @@ def _patch_area(nodes, n_circ, samples=4000):
         face = np.linalg.norm(chord) * np.linalg.norm(across)
         # the gap is the same along both y sides here (symmetric ring), so s drops out
         g = (1 - t) * gap[i].mean() + t * gap[j].mean() - 4.0 * sag * t * (1 - t)
-        area += face * np.mean(g < 0.0)
+        area += face * np.mean(g <= 0.0)
     return area
 
 
