@@ -167,6 +167,14 @@ double wsPatch_Area(wsModel *m)
 {
     wsContact *c = &m->contact;
     double Z = c->groundZ, top = Z + c->obsH;
+    if (m->soil) {
+        /* a deformable ground has no fixed surface to meet: the nodes the soil
+         * presses count with their whole tributary areas */
+        double area = 0.0;
+        for (int q = 0; q < c->n; ++q)
+            if (c->fn[q] > 0.0) area += c->area[q];
+        return area;
+    }
     for (int q = 0; q < c->n; ++q) {
         int i = c->node[q];
         double g = m->z[i] - Z;
