@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "la.h"
+#include "patch.h"
 #include "soil.h"
 #include "tie.h"
 
@@ -280,6 +281,7 @@ wsStatus wsContact_Setup(wsModel *m)
     c->se = wsAlloc((size_t)(c->nface > 0 ? c->nface : 1) * 3, sizeof(double));
     for (int e = 0; e < c->nface; ++e) c->faceK[e] = p * quadArea(m, c->faceNode + 4 * e);
     linkFaces(c);
+    wsPatch_Setup(m);
     c->cn = wsAlloc((size_t)c->n, sizeof(double));
     c->fd = wsAlloc((size_t)c->n * 3, sizeof(double));
     c->ft = wsAlloc((size_t)c->n * 3, sizeof(double));
@@ -564,7 +566,7 @@ void wsContact_Apply(wsModel *m, double dt)
 {
     wsContact *c = &m->contact;
     if (!c->present) return;
-    double elastic = 0.0, area = 0.0, dSpring = 0.0, ftot[3] = {0, 0, 0};
+    double elastic = 0.0, dSpring = 0.0, ftot[3] = {0, 0, 0};
     double Z = c->groundZ;
     for (int q = 0; q < c->n; ++q) {
         int i = c->node[q];
@@ -627,10 +629,8 @@ void wsContact_Apply(wsModel *m, double dt)
     }
     if (m->soil) wsSoil_Apply(m, dt, ftot);
     if (c->obstacle) edgeContact(m, dt, &elastic, &dSpring, ftot);
-    for (int q = 0; q < c->n; ++q)
-        if (c->fn[q] > 0.0) area += c->area[q];
     c->elasticEnergy = elastic;
     c->springChange = dSpring;
-    c->areaInContact = area;
+    c->areaInContact = wsPatch_Area(m);
     for (int j = 0; j < 3; ++j) c->force[j] = ftot[j];
 }
