@@ -35,6 +35,7 @@ SECTION_IDS = [
     "component",
     "progress",
     "tradeoffs",
+    "table-6-4",
     "cells",
     "verification",
     "thesis",
@@ -76,6 +77,7 @@ def test_page_renders_in_a_browser_with_every_section_and_figure(campaign_dir, t
     assert probe["images"] >= 14  # Figures 4.5, 4.6, A.1-A.8, the component's and the cells'
     assert probe["loaded"] == probe["images"], "a figure did not load"
     assert "Trade-off chosen:" in dom and "wheel diameter D_w" in dom
+    assert "Thesis Table 6-4 wheels through this solver" in dom and "Which side is right" in dom
     screenshot = tmp_path / "report.png"
     _chromium(f"--screenshot={screenshot}", "--window-size=1200,2400", page.as_uri())
     assert screenshot.stat().st_size > 10_000  # a rendered page, not a blank one

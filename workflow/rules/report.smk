@@ -35,9 +35,24 @@ rule write_provenance:
         "--solver={params.solver:q} --output {output.provenance} > {log} 2>&1"
 
 
+# The page is built from the results folder alone: the Table 6-4 record goes in beside it.
+localrules:
+    copy_table_6_4_record,
+
+
+rule copy_table_6_4_record:
+    input:
+        record=TABLE_6_4_RECORD,
+    output:
+        record="results/{campaign}/reference/table_6_4.json",
+    shell:
+        "cp {input.record:q} {output.record:q}"
+
+
 rule write_report:
     input:
         provenance="results/{campaign}/provenance.json",
+        table_6_4="results/{campaign}/reference/table_6_4.json",
         comparison="results/{campaign}/thesis_comparison.parquet",
         stage_outputs=report_stage_outputs(config),
     output:

@@ -1,6 +1,11 @@
 # Helpers of the report rules (workflow/rules/report.smk): input functions and settings.
 
 import json
+import os
+
+# The thesis's Table 6-4 wheels run through this solver (solver/bench/table_6_4.py writes it).
+# Named from this rules folder, so a campaign run from another folder still finds it.
+TABLE_6_4_RECORD = os.path.join(workflow.current_basedir, "..", "..", "reference", "table_6_4", "objectives.json")
 
 # The full resolved config (schema defaults filled by common.smk), recorded with the results.
 REPORT_CONFIG = json.dumps(config, sort_keys=True)

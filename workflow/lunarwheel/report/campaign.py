@@ -46,6 +46,7 @@ class Campaign:
     cells: pd.DataFrame | None = None
     errors: pd.DataFrame | None = None
     comparison: pd.DataFrame | None = None
+    table_6_4: dict | None = None
     provenance: dict | None = None
     figures: dict = field(default_factory=dict)
 
@@ -83,5 +84,7 @@ def read_campaign(folder) -> Campaign:
         cells=_table(folder / "cells" / "cells.parquet"),
         errors=_table(folder / "verify" / "errors.parquet"),
         comparison=_table(folder / "thesis_comparison.parquet"),
+        # The thesis's Table 6-4 wheels through this solver (reference/table_6_4/objectives.json).
+        table_6_4=_json(folder / "reference" / "table_6_4.json"),
         provenance=_json(folder / "provenance.json"),
     )

@@ -493,6 +493,192 @@ def section_tradeoffs(campaign) -> Section:
     return Section("tradeoffs", "Trade-off designs (thesis Table 6-4)", "\n".join(parts))
 
 
+# --- the thesis's Table 6-4 wheels through this solver -----------------------------------
+
+# Fig 6.4's three objectives: (key in the record, label, unit shown, factor from the record's unit).
+# Torsion is compared in degrees, the unit the thesis reads Fig 6.4 in.
+TABLE_6_4_OBJECTIVES = (
+    ("max_lateral_deflection", "lateral deflection", "mm", 1e3),
+    ("rms_contact_area", "RMS contact area", "m^2", 1.0),
+    ("max_torsional_deflection_deg", "max torsion", "deg", 1.0),
+)
+# The static-stiffness evidence: (label, unit, wheelsim key, CalculiX key, closed-form key, closed-form kind).
+TABLE_6_4_EVIDENCE = (
+    ("torsional stiffness K_T", "N m/rad", "wheelsim_K_T", "calculix_K_T", "hand_K_T_exact", "exact"),
+    ("lateral stiffness K_L", "N/m", "wheelsim_K_L", "calculix_K_L", "hand_K_L_upper_bound", "upper bound"),
+)
+TABLE_6_4_RECORD = "reference/table_6_4.json"
+
+
+def _number(value):
+    """A record's number, or None where the record holds none (a failed run: null or NaN)."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return None
+    return float(value)
+
+
+def _ratio(ours, thesis):
+    ours, thesis = _number(ours), _number(thesis)
+    return None if ours is None or thesis is None or thesis == 0.0 else ours / thesis
+
+
+def _record_key(record: dict, key: str):
+    try:
+        return record[key]
+    except KeyError:
+        raise ValueError(f"{TABLE_6_4_RECORD}: no '{key}' (rewrite it with solver/bench/table_6_4.py)") from None
+
+
+def table_6_4_objectives(record: dict) -> pd.DataFrame:
+    """One row per Table 6-4 design: our objectives beside Fig 6.4's, and ours / thesis.
+
+    Columns ``<key>`` (ours), ``thesis_<key>`` and ``ratio_<key>`` for each objective, in the
+    record's units (m, m^2, deg); the thesis gives no numbers for the trade-offs, only bounds."""
+    thesis = _record_key(record, "thesis_fig_6_4")
+    rows = []
+    for design, run in _record_key(record, "designs").items():
+        row = {"design": design, "status": run.get("status"), "wheel_mass_kg": _number(run.get("wheel_mass_kg"))}
+        for key, *_ in TABLE_6_4_OBJECTIVES:
+            row[key] = _number(run.get(key))
+            row[f"thesis_{key}"] = _number(thesis.get(design, {}).get(key))
+            row[f"ratio_{key}"] = _ratio(row[key], row[f"thesis_{key}"])
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def table_6_4_evidence(evidence: dict) -> pd.DataFrame:
+    """The static stiffnesses of the MT core: wheelsim, CalculiX and the closed form."""
+    rows = []
+    for label, unit, ours, calculix, hand, kind in TABLE_6_4_EVIDENCE:
+        rows.append(
+            {
+                "quantity": label,
+                "unit": unit,
+                "wheelsim": _number(evidence.get(ours)),
+                "calculix": _number(evidence.get(calculix)),
+                "closed_form": _number(evidence.get(hand)),
+                "closed_form_kind": kind,
+                "ratio_calculix": _ratio(evidence.get(ours), evidence.get(calculix)),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def table_6_4_patch(evidence: dict) -> pd.DataFrame:
+    """The banded wheel's ground patch under the MT runs' loads, in wheelsim and CalculiX."""
+    rows = []
+    for solver, key in (("wheelsim", "wheelsim_patch"), ("CalculiX", "calculix_patch")):
+        patch = evidence.get(key)
+        if patch:
+            rows.append(
+                {
+                    "solver": solver,
+                    "patch_nodes": patch.get("patch_nodes"),
+                    "lateral_deflection": _number(patch.get("lateral_deflection")),
+                    "torsional_deflection": _number(patch.get("torsional_deflection")),
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def _table_6_4_note(record: dict) -> str:
+    """The record's mesh and settings, so a reader sees what the numbers were run on."""
+    mesh = record.get("mesh") or {}
+    simulation = record.get("simulation") or {}
+    band = record.get("tread_band") or {}
+    loads = record.get("loads") or {}
+    parts = [
+        f"Run with {record.get('config')} by solver/bench/table_6_4.py: mesh "
+        f"{mesh.get('radial')} x {mesh.get('circumferential')} x {mesh.get('axial')} "
+        "(radial x circumferential x axial hexahedra)",
+        f"gravity {format_value(record.get('gravity'))} m/s^2",
+        "loads " + ", ".join(f"{name} {format_value(value)} N" for name, value in loads.items()),
+        f"base density {format_value(record.get('base_density'))} kg/m^3",
+    ]
+    if band.get("enabled"):
+        parts.append(
+            f"tread band {format_value(band.get('thickness'), 1e3)} mm, E {format_value(band.get('E'), 1e-9)} GPa, "
+            f"nu {format_value(band.get('nu'))}"
+        )
+    if simulation:
+        parts.append("deck " + ", ".join(f"{name} {format_value(value)}" for name, value in simulation.items()))
+    return _p("; ".join(parts) + ".", "note")
+
+
+def section_table_6_4(campaign) -> Section:
+    anchor, title = "table-6-4", "Thesis Table 6-4 wheels through this solver (beside Fig 6.4)"
+    record = campaign.table_6_4
+    if record is None:
+        return Section(anchor, title, _not_run("the Table 6-4 record", TABLE_6_4_RECORD))
+    objectives = table_6_4_objectives(record)
+    columns = [Column("design"), Column("status")]
+    for key, label, unit, factor in TABLE_6_4_OBJECTIVES:
+        columns += [
+            Column(key, f"{label}, ours", unit, factor),
+            Column(f"thesis_{key}", f"{label}, thesis", unit, factor),
+            Column(f"ratio_{key}", f"{label}, ours / thesis", "-"),
+        ]
+    columns.append(Column("wheel_mass_kg", "core mass", "kg"))
+    parts = [
+        _p(
+            "The six designs of thesis Table 6-4 (its relative densities and moduli), each run through both drive "
+            "scenarios with the campaign's own mesh, decks, solver and objectives at thesis size, beside the values "
+            "the thesis reads off Fig 6.4 (section 6.1.3). "
+            f"The thesis gives the trade-offs only as bounds: {record.get('thesis_fig_6_4_tradeoffs') or '–'}."
+        ),
+        f'<div class="table-6-4">{html_table(objectives, columns, shown=len(objectives))}</div>',
+    ]
+    failed = objectives[objectives["status"] != "ok"]
+    for _, row in failed.iterrows():
+        reason = record["designs"][row["design"]].get("reason")
+        parts.append(_p(f"{row['design']}: {row['status']}: {reason}", "note"))
+    evidence = record.get("evidence")
+    if evidence:
+        stiffness_columns = [
+            Column("quantity"),
+            Column("unit", "unit", "text"),
+            Column("wheelsim"),
+            Column("calculix", "CalculiX"),
+            Column("closed_form", "closed form"),
+            Column("closed_form_kind", "closed form is"),
+            Column("ratio_calculix", "wheelsim / CalculiX", "-"),
+        ]
+        mesh = evidence.get("mesh") or []
+        parts.append(
+            "<h3>Independent evidence: the MT core's static stiffness</h3>"
+            + _p(
+                "The same MT wheel loaded statically in wheelsim, in CalculiX (another finite-element solver) and by "
+                f"the closed form of the orthotropic annulus, on the {' x '.join(str(n) for n in mesh)} mesh."
+            )
+            + f'<div class="table-6-4-evidence">{html_table(table_6_4_evidence(evidence), stiffness_columns)}</div>'
+        )
+        patch = table_6_4_patch(evidence)
+        if len(patch):
+            loads = evidence.get("patch_loads") or {}
+            patch_columns = [
+                Column("solver"),
+                Column("patch_nodes", "patch nodes", "-"),
+                Column("lateral_deflection", "lateral deflection", "mm", 1e3),
+                Column("torsional_deflection", "torsional deflection", "deg", DEG),
+            ]
+            parts.append(
+                _p(
+                    "The banded wheel's ground patch under the MT runs' own loads (lateral force "
+                    f"{format_value(loads.get('lateral_force'))} N, torque {format_value(loads.get('torque'))} N m):"
+                )
+                + html_table(patch, patch_columns)
+            )
+    else:
+        parts.append(
+            _p("The record holds no static-stiffness evidence (solver/bench/table_6_4.py --evidence).", "note")
+        )
+    reading = record.get("reading")
+    if reading:
+        parts.append("<h3>Which side is right</h3>" + _p(reading))
+    parts.append(_table_6_4_note(record))
+    return Section(anchor, title, "\n".join(parts))
+
+
 # --- cells, verification ------------------------------------------------------------------
 
 
@@ -799,6 +985,7 @@ SECTIONS = (
     section_component,
     section_progress,
     section_tradeoffs,
+    section_table_6_4,
     section_cells,
     section_verification,
     section_thesis,
