@@ -28,7 +28,7 @@ import time
 
 import pandas as pd
 import pytest
-from campaign_helpers import ROOT, archive_target, comparable, make_workflow, zdt1_config
+from campaign_helpers import ROOT, TINY_WHEEL_POLICY, archive_target, comparable, make_workflow, zdt1_config
 from slurm_campaign import (
     batch_jobs,
     kill_session,
@@ -87,6 +87,7 @@ def test_cancelled_batch_job_resumes_on_slurm_with_wheelsim(slurm, tmp_path):
         "evaluator": "wheelsim",
         "solver": str(SOLVER),
         "mesh": {"radial": 2, "circumferential": 16, "axial": 2},
+        "quasi_static": TINY_WHEEL_POLICY,
         "algorithm": {"population": 2, "evaluations": 2, "seed": 4},
     }
     config = {"campaign": "cancelled", "component": component_config}

@@ -108,3 +108,20 @@ def zdt1_config(campaign: str, population: int = 6, evaluations: int = 18, seed:
             "algorithm": {"population": population, "evaluations": evaluations, "seed": seed},
         },
     }
+
+
+#: The quasi-static policy of the tests' 16-sided wheels, which bounce on their corners when
+#: rolled faster than the real rates: the real rates, the stable step, 0.3 s of settling and 75 1/s of drive damping; the
+#: objectives measured after the ramp (a fifth of each drive).
+TINY_WHEEL_POLICY = {
+    "maneuver": {"dt": 0.0, "compression": 1.0, "settle_time": 0.3, "ramp": 0.1, "startup": 0.0, "drive_damping": 75.0},
+    "obstacle": {
+        "dt": 0.0,
+        "compression": 1.0,
+        "settle_time": 0.3,
+        "ramp": 0.4,
+        "startup": 0.0,
+        "drive_damping": 75.0,
+        "drive_time": 2.0,
+    },
+}

@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from campaign_helpers import ROOT, make_workflow, run_snakemake
+from campaign_helpers import ROOT, TINY_WHEEL_POLICY, make_workflow, run_snakemake
 
 from lunarwheel.component.design_space import variable_names
 from lunarwheel.wheelsim.strains import read_strain_history
@@ -38,21 +38,6 @@ DEFAULT_COMPONENT = {
     "tread_band": {"enabled": False},
     "quasi_static": {"maneuver": {"dt": 0.0, "settle_time": 0.2}, "obstacle": {"dt": 0.0, "settle_time": 0.2}},
     "algorithm": {"population": 10, "evaluations": 40, "seed": 1},
-}
-
-#: The real rates, the stable step, 0.3 s of settling and 75 1/s of drive damping; the
-#: objectives measured after the ramp (a fifth of each drive).
-TINY_WHEEL_POLICY = {
-    "maneuver": {"dt": 0.0, "compression": 1.0, "settle_time": 0.3, "ramp": 0.1, "startup": 0.0, "drive_damping": 75.0},
-    "obstacle": {
-        "dt": 0.0,
-        "compression": 1.0,
-        "settle_time": 0.3,
-        "ramp": 0.4,
-        "startup": 0.0,
-        "drive_damping": 75.0,
-        "drive_time": 2.0,
-    },
 }
 
 

@@ -11,7 +11,7 @@ from lunarwheel.report.sections import SECTIONS
 
 def test_report_of_a_campaign_that_has_not_run_says_so_in_every_section(tmp_path):
     page = build_report(tmp_path / "fresh")
-    sections = re.findall(r'<section id="([a-z]+)"><h2>[^<]+</h2>\n(.*?)\n</section>', page, re.S)
+    sections = re.findall(r'<section id="([a-z0-9-]+)"><h2>[^<]+</h2>\n(.*?)\n</section>', page, re.S)
     assert len(sections) == len(SECTIONS)
     for anchor, body in sections:
         assert body.strip(), f"section {anchor} is an empty heading"

@@ -45,8 +45,11 @@ rule copy_table_6_4_record:
         record=TABLE_6_4_RECORD,
     output:
         record="results/{campaign}/reference/table_6_4.json",
+    log:
+        "results/{campaign}/logs/copy_table_6_4_record/copy.log",
     shell:
-        "cp {input.record:q} {output.record:q}"
+        # copied beside and renamed, so an interrupted copy never stands as the record
+        "cp {input.record:q} {output.record:q}.tmp 2> {log:q} && mv {output.record:q}.tmp {output.record:q}"
 
 
 rule write_report:
