@@ -21,7 +21,7 @@ static int cmpFace(const void *a, const void *b)
     return y->shell - x->shell; /* shells first */
 }
 
-static double quadArea(const wsModel *m, const int *n)
+double wsContact_QuadArea(const wsModel *m, const int *n)
 {
     double d1[3] = {m->X[n[2]] - m->X[n[0]], m->Y[n[2]] - m->Y[n[0]], m->Z[n[2]] - m->Z[n[0]]};
     double d2[3] = {m->X[n[3]] - m->X[n[1]], m->Y[n[3]] - m->Y[n[1]], m->Z[n[3]] - m->Z[n[1]]};
@@ -197,7 +197,7 @@ wsStatus wsContact_Setup(wsModel *m)
             if (slot[f[i].n[a]] < 0) all = 0;
         /* a shell face counts once; a hex face only if it is on the boundary */
         if (all && (nshf > 0 || nhexf == 1)) {
-            double A = quadArea(m, f[i].node);
+            double A = wsContact_QuadArea(m, f[i].node);
             for (int a = 0; a < 4; ++a) c->area[slot[f[i].n[a]]] += 0.25 * A;
             /* hex face order is outward; a shell without a hex faces away
              * from the hub centre (or keeps its own normal without a hub) */
@@ -279,7 +279,7 @@ wsStatus wsContact_Setup(wsModel *m)
     c->faceK = wsAlloc((size_t)(c->nface > 0 ? c->nface : 1), sizeof(double));
     c->faceCn = wsAlloc((size_t)(c->nface > 0 ? c->nface : 1), sizeof(double));
     c->se = wsAlloc((size_t)(c->nface > 0 ? c->nface : 1) * 3, sizeof(double));
-    for (int e = 0; e < c->nface; ++e) c->faceK[e] = p * quadArea(m, c->faceNode + 4 * e);
+    for (int e = 0; e < c->nface; ++e) c->faceK[e] = p * wsContact_QuadArea(m, c->faceNode + 4 * e);
     linkFaces(c);
     wsPatch_Setup(m);
     c->cn = wsAlloc((size_t)c->n, sizeof(double));

@@ -12,4 +12,8 @@ void wsContact_Apply(wsModel *m, double dt);
 /* Normal contact damping coefficients, once the masses are final. */
 void wsContact_SetDamping(wsModel *m);
 
+/* area of a quadrilateral face with nodes n[0..3], half the cross product of its
+ * diagonals (exact for a planar quad); the tread faces' measure of area */
+double wsContact_QuadArea(const wsModel *m, const int *n);
+
 #endif

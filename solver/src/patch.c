@@ -20,17 +20,9 @@
  * tread of radius R, vanishes under refinement. */
 #include "patch.h"
 #include <math.h>
+#include "contact.h"
 #include "core.h"
 #include "la.h"
-
-static double quadArea(const wsModel *m, const int *n)
-{
-    double d1[3] = {m->X[n[2]] - m->X[n[0]], m->Y[n[2]] - m->Y[n[0]], m->Z[n[2]] - m->Z[n[0]]};
-    double d2[3] = {m->X[n[3]] - m->X[n[1]], m->Y[n[3]] - m->Y[n[1]], m->Z[n[3]] - m->Z[n[1]]};
-    double c[3];
-    wsCross3(d1, d2, c);
-    return 0.5 * wsNorm3(c);
-}
 
 /* Reference midpoint of side k of face e (k = 0: p0 p1, k = 1: p3 p2). */
 static void sideMid(const wsModel *m, int e, int k, double M[3])
@@ -82,7 +74,7 @@ void wsPatch_Setup(wsModel *m)
     c->faceSag = wsAlloc((size_t)nf, sizeof(double));
     c->gap = wsAlloc((size_t)(c->n > 0 ? c->n : 1), sizeof(double));
     for (int e = 0; e < c->nface; ++e) {
-        c->faceArea[e] = quadArea(m, c->faceNode + 4 * e);
+        c->faceArea[e] = wsContact_QuadArea(m, c->faceNode + 4 * e);
         c->faceSag[e] = faceSag(m, e);
     }
 }
