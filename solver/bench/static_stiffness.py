@@ -179,11 +179,7 @@ def wheelsim_stiffness(kind, divisions, constants, workdir, solver=WHEELSIM, den
         f"*CONTROL, SETTLE_TIME={_num(total)}, DRIVE_TIME=0.0, DAMPING={_num(damping)}",
         f"*OUTPUT, HISTORY_DT={_num(total / 10)}, NODES=YES",
     ]
-    (workdir / "deck.inp").write_text("\n".join(lines) + "\n")
-    done = subprocess.run([str(solver), "deck.inp", "-o", "."], cwd=workdir, capture_output=True, text=True)
-    if done.returncode != 0:
-        raise RuntimeError(f"wheelsim on {workdir / 'deck.inp'}: exit {done.returncode}: {done.stderr.strip()}")
-    nodes = pd.read_csv(workdir / "nodes.csv").set_index("label").sort_index()
+    nodes = _run_wheelsim(solver, workdir, lines)
     rf = nodes.loc[tread + 1, ["rfx", "rfy", "rfz"]].to_numpy()
     # nodes.csv's rf, like CalculiX's RF, is the force the support applies to the node: it
     # points along the imposed motion
@@ -211,6 +207,16 @@ def _ccx_material(constants) -> list[str]:
         ", ".join(_num(c[k]) if k else _num(nu13) for k in ("E1", "E2", "E3", "nu12", None, "nu23", "G12", "G31")),
         _num(c["G23"]),
     ]
+
+
+def _run_wheelsim(solver, workdir: Path, lines: list[str]) -> pd.DataFrame:
+    """Write ``lines`` as ``workdir/deck.inp``, run wheelsim there and return its nodes.csv
+    (by label); a failed run raises with the solver's message."""
+    (workdir / "deck.inp").write_text("\n".join(lines) + "\n")
+    done = subprocess.run([str(solver), "deck.inp", "-o", "."], cwd=workdir, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise RuntimeError(f"wheelsim on {workdir / 'deck.inp'}: exit {done.returncode}: {done.stderr.strip()}")
+    return pd.read_csv(workdir / "nodes.csv").set_index("label").sort_index()
 
 
 def _run_ccx(workdir: Path, job: str) -> str:
@@ -305,11 +311,7 @@ def block_compression(workdir, strain=0.05, young=1.0e6, poisson=0.3, density=10
         f"*CONTROL, SETTLE_TIME={_num(total)}, DRIVE_TIME=0.0, DAMPING={_num(damping)}",
         f"*OUTPUT, HISTORY_DT={_num(total / 10)}, NODES=YES",
     ]
-    (workdir / "deck.inp").write_text("\n".join(deck) + "\n")
-    done = subprocess.run([str(solver), "deck.inp", "-o", "."], cwd=workdir, capture_output=True, text=True)
-    if done.returncode != 0:
-        raise RuntimeError(f"wheelsim on {workdir / 'deck.inp'}: exit {done.returncode}: {done.stderr.strip()}")
-    nodes = pd.read_csv(workdir / "nodes.csv").set_index("label").sort_index()
+    nodes = _run_wheelsim(solver, workdir, deck)
     area = edge * edge
     result = {
         "strain": strain,
@@ -405,11 +407,7 @@ def press_on_ground(
             + scaling,
             f"*OUTPUT, HISTORY_DT={_num(total / 10)}, NODES=YES",
         ]
-        (run / "deck.inp").write_text("\n".join(lines) + "\n")
-        done = subprocess.run([str(solver), "deck.inp", "-o", "."], cwd=run, capture_output=True, text=True)
-        if done.returncode != 0:
-            raise RuntimeError(f"wheelsim on {run / 'deck.inp'}: exit {done.returncode}: {done.stderr.strip()}")
-        nodes = pd.read_csv(run / "nodes.csv").set_index("label").sort_index()
+        nodes = _run_wheelsim(solver, run, lines)
         out["wheelsim"].append(-float(nodes.loc[hub + 1, "rfz"].sum()))
     if not ccx_available():
         return out
@@ -597,11 +595,7 @@ def wheelsim_patch_response(
         "MASS_SCALING=CONVENTIONAL, MAX_ADDED_MASS=1e6",
         f"*OUTPUT, HISTORY_DT={_num(total / 10)}, NODES=YES",
     ]
-    (workdir / "deck.inp").write_text("\n".join(lines) + "\n")
-    done = subprocess.run([str(solver), "deck.inp", "-o", "."], cwd=workdir, capture_output=True, text=True)
-    if done.returncode != 0:
-        raise RuntimeError(f"wheelsim on {workdir / 'deck.inp'}: exit {done.returncode}: {done.stderr.strip()}")
-    nodes = pd.read_csv(workdir / "nodes.csv").set_index("label").sort_index()
+    nodes = _run_wheelsim(solver, workdir, lines)
     u = nodes.loc[bottom + 1, ["ux", "uy", "uz"]].to_numpy()
     return _patch_deflections(points, bottom, centre, u)
 
